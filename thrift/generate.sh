@@ -22,7 +22,7 @@ esac
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 # -r follows the includes of mmi.thrift, which includes every other file of the standard.
-thrift -r --gen netstd:net6,no_deepcopy -out "$work" "$here/mmi.thrift"
+thrift -r --gen netstd:no_deepcopy -out "$work" "$here/mmi.thrift"
 # netstd emits only asynchronous service interfaces; MMU code is written against synchronous ones.
 python3 "$here/gen_sync_interfaces.py" "$work/MMIStandard"
 

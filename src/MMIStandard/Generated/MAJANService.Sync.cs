@@ -6,7 +6,7 @@ using System;
 using System.Collections.Generic;
 using System.Threading;
 
-#nullable enable
+#nullable disable
 #pragma warning disable IDE1006  // parts of the code use IDL spelling
 
 namespace MMIStandard
@@ -38,7 +38,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<string> CreateAgent(string? name, string? template, global::MMIStandard.MRDFGraph? knowledge, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<string> CreateAgent(string name, string template, global::MMIStandard.MRDFGraph knowledge, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -46,7 +46,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.CreateAgent(name!, template!, knowledge!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.CreateAgent(name, template, knowledge));
         }
         catch (Exception exception)
         {
@@ -55,7 +55,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<bool> DeleteAgent(string? agentName, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<bool> DeleteAgent(string agentName, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -63,7 +63,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.DeleteAgent(agentName!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.DeleteAgent(agentName));
         }
         catch (Exception exception)
         {
@@ -72,7 +72,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<string> ExecuteAgent(string? agentName, string? endpoint, global::MMIStandard.MRDFGraph? content, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<string> ExecuteAgent(string agentName, string endpoint, global::MMIStandard.MRDFGraph content, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -80,7 +80,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.ExecuteAgent(agentName!, endpoint!, content!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.ExecuteAgent(agentName, endpoint, content));
         }
         catch (Exception exception)
         {
@@ -89,7 +89,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task ReceiveAsync(string? actionID, int answer, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task ReceiveAsync(string actionID, int answer, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -97,7 +97,7 @@ namespace MMIStandard
         }
         try
         {
-          _implementation.ReceiveAsync(actionID!, answer);
+          _implementation.ReceiveAsync(actionID, answer);
           return global::System.Threading.Tasks.Task.CompletedTask;
         }
         catch (Exception exception)

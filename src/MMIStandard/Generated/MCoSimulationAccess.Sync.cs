@@ -6,7 +6,7 @@ using System;
 using System.Collections.Generic;
 using System.Threading;
 
-#nullable enable
+#nullable disable
 #pragma warning disable IDE1006  // parts of the code use IDL spelling
 
 namespace MMIStandard
@@ -84,7 +84,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Setup(global::MMIStandard.MAvatarDescription? avatar, Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Setup(global::MMIStandard.MAvatarDescription avatar, Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -92,7 +92,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Setup(avatar!, properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Setup(avatar, properties));
         }
         catch (Exception exception)
         {
@@ -101,7 +101,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<Dictionary<string, string>> Consume(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<Dictionary<string, string>> Consume(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -109,7 +109,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Consume(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Consume(properties));
         }
         catch (Exception exception)
         {
@@ -118,7 +118,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -126,7 +126,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(properties));
         }
         catch (Exception exception)
         {
@@ -135,7 +135,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Restart(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Restart(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -143,7 +143,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Restart(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Restart(properties));
         }
         catch (Exception exception)
         {
@@ -152,7 +152,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> RegisterAtEvent(global::MMIStandard.MIPAddress? clientAddress, string? eventType, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> RegisterAtEvent(global::MMIStandard.MIPAddress clientAddress, string eventType, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -160,7 +160,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.RegisterAtEvent(clientAddress!, eventType!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.RegisterAtEvent(clientAddress, eventType));
         }
         catch (Exception exception)
         {
@@ -169,7 +169,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> UnregisterAtEvent(global::MMIStandard.MIPAddress? clientAddress, string? eventType, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> UnregisterAtEvent(global::MMIStandard.MIPAddress clientAddress, string eventType, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -177,7 +177,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.UnregisterAtEvent(clientAddress!, eventType!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.UnregisterAtEvent(clientAddress, eventType));
         }
         catch (Exception exception)
         {
@@ -186,7 +186,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> AssignInstruction(global::MMIStandard.MInstruction? instruction, Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> AssignInstruction(global::MMIStandard.MInstruction instruction, Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -194,7 +194,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.AssignInstruction(instruction!, properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.AssignInstruction(instruction, properties));
         }
         catch (Exception exception)
         {
@@ -220,7 +220,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> AbortInstruction(string? instructionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> AbortInstruction(string instructionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -228,7 +228,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.AbortInstruction(instructionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.AbortInstruction(instructionID));
         }
         catch (Exception exception)
         {
@@ -237,7 +237,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> AbortInstructions(List<string>? instructionIDs, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> AbortInstructions(List<string> instructionIDs, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -245,7 +245,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.AbortInstructions(instructionIDs!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.AbortInstructions(instructionIDs));
         }
         catch (Exception exception)
         {
@@ -254,7 +254,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MCoSimulationEvents>> GetHistoryFromTime(double startTime, double endTime, string? eventType, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MCoSimulationEvents>> GetHistoryFromTime(double startTime, double endTime, string eventType, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -262,7 +262,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetHistoryFromTime(startTime, endTime, eventType!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetHistoryFromTime(startTime, endTime, eventType));
         }
         catch (Exception exception)
         {
@@ -271,7 +271,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MCoSimulationEvents>> GetHistoryFromFrames(int fromFrame, int toFrame, string? eventType, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MCoSimulationEvents>> GetHistoryFromFrames(int fromFrame, int toFrame, string eventType, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -279,7 +279,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetHistoryFromFrames(fromFrame, toFrame, eventType!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetHistoryFromFrames(fromFrame, toFrame, eventType));
         }
         catch (Exception exception)
         {
@@ -288,7 +288,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MCoSimulationEvents>> GetHistory(string? eventType, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MCoSimulationEvents>> GetHistory(string eventType, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -296,7 +296,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetHistory(eventType!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetHistory(eventType));
         }
         catch (Exception exception)
         {

@@ -6,7 +6,7 @@ using System;
 using System.Collections.Generic;
 using System.Threading;
 
-#nullable enable
+#nullable disable
 #pragma warning disable IDE1006  // parts of the code use IDL spelling
 
 namespace MMIStandard
@@ -34,7 +34,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task OnEvent(global::MMIStandard.MCoSimulationEvents? @event, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task OnEvent(global::MMIStandard.MCoSimulationEvents @event, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -42,7 +42,7 @@ namespace MMIStandard
         }
         try
         {
-          _implementation.OnEvent(@event!);
+          _implementation.OnEvent(@event);
           return global::System.Threading.Tasks.Task.CompletedTask;
         }
         catch (Exception exception)
@@ -52,7 +52,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task OnFrameEnd(global::MMIStandard.MAvatarPostureValues? newPosture, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task OnFrameEnd(global::MMIStandard.MAvatarPostureValues newPosture, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -60,7 +60,7 @@ namespace MMIStandard
         }
         try
         {
-          _implementation.OnFrameEnd(newPosture!);
+          _implementation.OnFrameEnd(newPosture);
           return global::System.Threading.Tasks.Task.CompletedTask;
         }
         catch (Exception exception)

@@ -6,7 +6,7 @@ using System;
 using System.Collections.Generic;
 using System.Threading;
 
-#nullable enable
+#nullable disable
 #pragma warning disable IDE1006  // parts of the code use IDL spelling
 
 namespace MMIStandard
@@ -88,7 +88,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Setup(global::MMIStandard.MAvatarDescription? avatar, Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Setup(global::MMIStandard.MAvatarDescription avatar, Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -96,7 +96,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Setup(avatar!, properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Setup(avatar, properties));
         }
         catch (Exception exception)
         {
@@ -105,7 +105,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<Dictionary<string, string>> Consume(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<Dictionary<string, string>> Consume(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -113,7 +113,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Consume(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Consume(properties));
         }
         catch (Exception exception)
         {
@@ -122,7 +122,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -130,7 +130,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(properties));
         }
         catch (Exception exception)
         {
@@ -139,7 +139,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Restart(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Restart(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -147,7 +147,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Restart(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Restart(properties));
         }
         catch (Exception exception)
         {
@@ -156,7 +156,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MTransform> TransformToMMI_L(global::MMIStandard.MTransform? transform, List<global::MMIStandard.MDirection>? coordinateSystem, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MTransform> TransformToMMI_L(global::MMIStandard.MTransform transform, List<global::MMIStandard.MDirection> coordinateSystem, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -164,7 +164,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.TransformToMMI_L(transform!, coordinateSystem!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.TransformToMMI_L(transform, coordinateSystem));
         }
         catch (Exception exception)
         {
@@ -173,7 +173,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MTransform> TransformToMMI(global::MMIStandard.MTransform? transform, global::MMIStandard.MDirection firstAxis, global::MMIStandard.MDirection secondAxis, global::MMIStandard.MDirection thirdAxis, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MTransform> TransformToMMI(global::MMIStandard.MTransform transform, global::MMIStandard.MDirection firstAxis, global::MMIStandard.MDirection secondAxis, global::MMIStandard.MDirection thirdAxis, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -181,7 +181,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.TransformToMMI(transform!, firstAxis, secondAxis, thirdAxis));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.TransformToMMI(transform, firstAxis, secondAxis, thirdAxis));
         }
         catch (Exception exception)
         {
@@ -190,7 +190,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MTransform> TransformFromMMI_L(global::MMIStandard.MTransform? transform, List<global::MMIStandard.MDirection>? coordinateSystem, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MTransform> TransformFromMMI_L(global::MMIStandard.MTransform transform, List<global::MMIStandard.MDirection> coordinateSystem, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -198,7 +198,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.TransformFromMMI_L(transform!, coordinateSystem!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.TransformFromMMI_L(transform, coordinateSystem));
         }
         catch (Exception exception)
         {
@@ -207,7 +207,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MTransform> TransformFromMMI(global::MMIStandard.MTransform? transform, global::MMIStandard.MDirection firstAxis, global::MMIStandard.MDirection secondAxis, global::MMIStandard.MDirection thirdAxis, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MTransform> TransformFromMMI(global::MMIStandard.MTransform transform, global::MMIStandard.MDirection firstAxis, global::MMIStandard.MDirection secondAxis, global::MMIStandard.MDirection thirdAxis, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -215,7 +215,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.TransformFromMMI(transform!, firstAxis, secondAxis, thirdAxis));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.TransformFromMMI(transform, firstAxis, secondAxis, thirdAxis));
         }
         catch (Exception exception)
         {
@@ -224,7 +224,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> QuaternionToMMI_L(global::MMIStandard.MQuaternion? quat, List<global::MMIStandard.MDirection>? coordinateSystem, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> QuaternionToMMI_L(global::MMIStandard.MQuaternion quat, List<global::MMIStandard.MDirection> coordinateSystem, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -232,7 +232,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.QuaternionToMMI_L(quat!, coordinateSystem!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.QuaternionToMMI_L(quat, coordinateSystem));
         }
         catch (Exception exception)
         {
@@ -241,7 +241,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> QuaternionToMMI(global::MMIStandard.MQuaternion? quat, global::MMIStandard.MDirection firstAxis, global::MMIStandard.MDirection secondAxis, global::MMIStandard.MDirection thirdAxis, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> QuaternionToMMI(global::MMIStandard.MQuaternion quat, global::MMIStandard.MDirection firstAxis, global::MMIStandard.MDirection secondAxis, global::MMIStandard.MDirection thirdAxis, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -249,7 +249,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.QuaternionToMMI(quat!, firstAxis, secondAxis, thirdAxis));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.QuaternionToMMI(quat, firstAxis, secondAxis, thirdAxis));
         }
         catch (Exception exception)
         {
@@ -258,7 +258,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> QuaternionFromMMI_L(global::MMIStandard.MQuaternion? quat, List<global::MMIStandard.MDirection>? coordinateSystem, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> QuaternionFromMMI_L(global::MMIStandard.MQuaternion quat, List<global::MMIStandard.MDirection> coordinateSystem, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -266,7 +266,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.QuaternionFromMMI_L(quat!, coordinateSystem!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.QuaternionFromMMI_L(quat, coordinateSystem));
         }
         catch (Exception exception)
         {
@@ -275,7 +275,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> QuaternionFromMMI(global::MMIStandard.MQuaternion? quat, global::MMIStandard.MDirection firstAxis, global::MMIStandard.MDirection secondAxis, global::MMIStandard.MDirection thirdAxis, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> QuaternionFromMMI(global::MMIStandard.MQuaternion quat, global::MMIStandard.MDirection firstAxis, global::MMIStandard.MDirection secondAxis, global::MMIStandard.MDirection thirdAxis, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -283,7 +283,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.QuaternionFromMMI(quat!, firstAxis, secondAxis, thirdAxis));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.QuaternionFromMMI(quat, firstAxis, secondAxis, thirdAxis));
         }
         catch (Exception exception)
         {
@@ -292,7 +292,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> VectorToMMI_L(global::MMIStandard.MVector3? quat, List<global::MMIStandard.MDirection>? coordinateSystem, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> VectorToMMI_L(global::MMIStandard.MVector3 quat, List<global::MMIStandard.MDirection> coordinateSystem, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -300,7 +300,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.VectorToMMI_L(quat!, coordinateSystem!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.VectorToMMI_L(quat, coordinateSystem));
         }
         catch (Exception exception)
         {
@@ -309,7 +309,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> VectorToMMI(global::MMIStandard.MVector3? quat, global::MMIStandard.MDirection firstAxis, global::MMIStandard.MDirection secondAxis, global::MMIStandard.MDirection thirdAxis, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> VectorToMMI(global::MMIStandard.MVector3 quat, global::MMIStandard.MDirection firstAxis, global::MMIStandard.MDirection secondAxis, global::MMIStandard.MDirection thirdAxis, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -317,7 +317,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.VectorToMMI(quat!, firstAxis, secondAxis, thirdAxis));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.VectorToMMI(quat, firstAxis, secondAxis, thirdAxis));
         }
         catch (Exception exception)
         {
@@ -326,7 +326,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> VectorFromMMI_L(global::MMIStandard.MVector3? quat, List<global::MMIStandard.MDirection>? coordinateSystem, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> VectorFromMMI_L(global::MMIStandard.MVector3 quat, List<global::MMIStandard.MDirection> coordinateSystem, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -334,7 +334,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.VectorFromMMI_L(quat!, coordinateSystem!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.VectorFromMMI_L(quat, coordinateSystem));
         }
         catch (Exception exception)
         {
@@ -343,7 +343,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> VectorFromMMI(global::MMIStandard.MVector3? quat, global::MMIStandard.MDirection firstAxis, global::MMIStandard.MDirection secondAxis, global::MMIStandard.MDirection thirdAxis, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> VectorFromMMI(global::MMIStandard.MVector3 quat, global::MMIStandard.MDirection firstAxis, global::MMIStandard.MDirection secondAxis, global::MMIStandard.MDirection thirdAxis, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -351,7 +351,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.VectorFromMMI(quat!, firstAxis, secondAxis, thirdAxis));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.VectorFromMMI(quat, firstAxis, secondAxis, thirdAxis));
         }
         catch (Exception exception)
         {

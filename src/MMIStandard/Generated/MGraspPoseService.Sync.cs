@@ -6,7 +6,7 @@ using System;
 using System.Collections.Generic;
 using System.Threading;
 
-#nullable enable
+#nullable disable
 #pragma warning disable IDE1006  // parts of the code use IDL spelling
 
 namespace MMIStandard
@@ -66,7 +66,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Setup(global::MMIStandard.MAvatarDescription? avatar, Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Setup(global::MMIStandard.MAvatarDescription avatar, Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -74,7 +74,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Setup(avatar!, properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Setup(avatar, properties));
         }
         catch (Exception exception)
         {
@@ -83,7 +83,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<Dictionary<string, string>> Consume(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<Dictionary<string, string>> Consume(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -91,7 +91,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Consume(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Consume(properties));
         }
         catch (Exception exception)
         {
@@ -100,7 +100,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -108,7 +108,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(properties));
         }
         catch (Exception exception)
         {
@@ -117,7 +117,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Restart(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Restart(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -125,7 +125,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Restart(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Restart(properties));
         }
         catch (Exception exception)
         {
@@ -134,7 +134,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MGeometryConstraint>> GetGraspPoses(global::MMIStandard.MAvatarPostureValues? posture, global::MMIStandard.MJointType handType, global::MMIStandard.MSceneObject? sceneObject, bool repositionHand, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MGeometryConstraint>> GetGraspPoses(global::MMIStandard.MAvatarPostureValues posture, global::MMIStandard.MJointType handType, global::MMIStandard.MSceneObject sceneObject, bool repositionHand, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -142,7 +142,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetGraspPoses(posture!, handType, sceneObject!, repositionHand));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetGraspPoses(posture, handType, sceneObject, repositionHand));
         }
         catch (Exception exception)
         {

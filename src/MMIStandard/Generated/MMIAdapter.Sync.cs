@@ -6,7 +6,7 @@ using System;
 using System.Collections.Generic;
 using System.Threading;
 
-#nullable enable
+#nullable disable
 #pragma warning disable IDE1006  // parts of the code use IDL spelling
 
 namespace MMIStandard
@@ -72,7 +72,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Initialize(global::MMIStandard.MAvatarDescription? avatarDescription, Dictionary<string, string>? properties, string? mmuID, string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Initialize(global::MMIStandard.MAvatarDescription avatarDescription, Dictionary<string, string> properties, string mmuID, string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -80,7 +80,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Initialize(avatarDescription!, properties!, mmuID!, sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Initialize(avatarDescription, properties, mmuID, sessionID));
         }
         catch (Exception exception)
         {
@@ -89,7 +89,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> AssignInstruction(global::MMIStandard.MInstruction? instruction, global::MMIStandard.MSimulationState? simulationState, string? mmuID, string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> AssignInstruction(global::MMIStandard.MInstruction instruction, global::MMIStandard.MSimulationState simulationState, string mmuID, string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -97,7 +97,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.AssignInstruction(instruction!, simulationState!, mmuID!, sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.AssignInstruction(instruction, simulationState, mmuID, sessionID));
         }
         catch (Exception exception)
         {
@@ -106,7 +106,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MSimulationResult> DoStep(double time, global::MMIStandard.MSimulationState? simulationState, string? mmuID, string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MSimulationResult> DoStep(double time, global::MMIStandard.MSimulationState simulationState, string mmuID, string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -114,7 +114,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.DoStep(time, simulationState!, mmuID!, sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.DoStep(time, simulationState, mmuID, sessionID));
         }
         catch (Exception exception)
         {
@@ -123,7 +123,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MConstraint>> GetBoundaryConstraints(global::MMIStandard.MInstruction? instruction, string? mmuID, string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MConstraint>> GetBoundaryConstraints(global::MMIStandard.MInstruction instruction, string mmuID, string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -131,7 +131,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetBoundaryConstraints(instruction!, mmuID!, sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetBoundaryConstraints(instruction, mmuID, sessionID));
         }
         catch (Exception exception)
         {
@@ -140,7 +140,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> CheckPrerequisites(global::MMIStandard.MInstruction? instruction, string? mmuID, string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> CheckPrerequisites(global::MMIStandard.MInstruction instruction, string mmuID, string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -148,7 +148,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.CheckPrerequisites(instruction!, mmuID!, sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.CheckPrerequisites(instruction, mmuID, sessionID));
         }
         catch (Exception exception)
         {
@@ -157,7 +157,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Abort(string? instructionID, string? mmuID, string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Abort(string instructionID, string mmuID, string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -165,7 +165,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Abort(instructionID!, mmuID!, sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Abort(instructionID, mmuID, sessionID));
         }
         catch (Exception exception)
         {
@@ -174,7 +174,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(string? mmuID, string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(string mmuID, string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -182,7 +182,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(mmuID!, sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(mmuID, sessionID));
         }
         catch (Exception exception)
         {
@@ -191,7 +191,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<Dictionary<string, string>> ExecuteFunction(string? name, Dictionary<string, string>? parameters, string? mmuID, string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<Dictionary<string, string>> ExecuteFunction(string name, Dictionary<string, string> parameters, string mmuID, string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -199,7 +199,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.ExecuteFunction(name!, parameters!, mmuID!, sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.ExecuteFunction(name, parameters, mmuID, sessionID));
         }
         catch (Exception exception)
         {
@@ -242,7 +242,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> CreateSession(string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> CreateSession(string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -250,7 +250,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.CreateSession(sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.CreateSession(sessionID));
         }
         catch (Exception exception)
         {
@@ -259,7 +259,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> CloseSession(string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> CloseSession(string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -267,7 +267,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.CloseSession(sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.CloseSession(sessionID));
         }
         catch (Exception exception)
         {
@@ -276,7 +276,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> PushScene(global::MMIStandard.MSceneUpdate? sceneUpdates, string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> PushScene(global::MMIStandard.MSceneUpdate sceneUpdates, string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -284,7 +284,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.PushScene(sceneUpdates!, sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.PushScene(sceneUpdates, sessionID));
         }
         catch (Exception exception)
         {
@@ -310,7 +310,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MMUDescription>> GetMMus(string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MMUDescription>> GetMMus(string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -318,7 +318,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetMMus(sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetMMus(sessionID));
         }
         catch (Exception exception)
         {
@@ -327,7 +327,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MMUDescription> GetDescription(string? mmuID, string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MMUDescription> GetDescription(string mmuID, string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -335,7 +335,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetDescription(mmuID!, sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetDescription(mmuID, sessionID));
         }
         catch (Exception exception)
         {
@@ -344,7 +344,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MSceneObject>> GetScene(string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MSceneObject>> GetScene(string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -352,7 +352,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetScene(sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetScene(sessionID));
         }
         catch (Exception exception)
         {
@@ -361,7 +361,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MSceneUpdate> GetSceneChanges(string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MSceneUpdate> GetSceneChanges(string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -369,7 +369,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetSceneChanges(sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetSceneChanges(sessionID));
         }
         catch (Exception exception)
         {
@@ -378,7 +378,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<Dictionary<string, string>> LoadMMUs(List<string>? mmus, string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<Dictionary<string, string>> LoadMMUs(List<string> mmus, string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -386,7 +386,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.LoadMMUs(mmus!, sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.LoadMMUs(mmus, sessionID));
         }
         catch (Exception exception)
         {
@@ -395,7 +395,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<byte[]> CreateCheckpoint(string? mmuID, string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<byte[]> CreateCheckpoint(string mmuID, string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -403,7 +403,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.CreateCheckpoint(mmuID!, sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.CreateCheckpoint(mmuID, sessionID));
         }
         catch (Exception exception)
         {
@@ -412,7 +412,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> RestoreCheckpoint(string? mmuID, string? sessionID, byte[]? checkpointData, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> RestoreCheckpoint(string mmuID, string sessionID, byte[] checkpointData, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -420,7 +420,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.RestoreCheckpoint(mmuID!, sessionID!, checkpointData!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.RestoreCheckpoint(mmuID, sessionID, checkpointData));
         }
         catch (Exception exception)
         {

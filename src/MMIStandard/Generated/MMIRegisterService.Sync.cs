@@ -6,7 +6,7 @@ using System;
 using System.Collections.Generic;
 using System.Threading;
 
-#nullable enable
+#nullable disable
 #pragma warning disable IDE1006  // parts of the code use IDL spelling
 
 namespace MMIStandard
@@ -46,7 +46,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MAdapterDescription>> GetRegisteredAdapters(string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MAdapterDescription>> GetRegisteredAdapters(string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -54,7 +54,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetRegisteredAdapters(sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetRegisteredAdapters(sessionID));
         }
         catch (Exception exception)
         {
@@ -63,7 +63,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MServiceDescription>> GetRegisteredServices(string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MServiceDescription>> GetRegisteredServices(string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -71,7 +71,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetRegisteredServices(sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetRegisteredServices(sessionID));
         }
         catch (Exception exception)
         {
@@ -80,7 +80,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<Dictionary<global::MMIStandard.MMUDescription, List<global::MMIStandard.MIPAddress>>> GetAvailableMMUs(string? sessionID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<Dictionary<global::MMIStandard.MMUDescription, List<global::MMIStandard.MIPAddress>>> GetAvailableMMUs(string sessionID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -88,7 +88,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAvailableMMUs(sessionID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAvailableMMUs(sessionID));
         }
         catch (Exception exception)
         {
@@ -97,7 +97,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> RegisterAdapter(global::MMIStandard.MAdapterDescription? adapterDescription, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> RegisterAdapter(global::MMIStandard.MAdapterDescription adapterDescription, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -105,7 +105,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.RegisterAdapter(adapterDescription!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.RegisterAdapter(adapterDescription));
         }
         catch (Exception exception)
         {
@@ -114,7 +114,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> UnregisterAdapter(global::MMIStandard.MAdapterDescription? adapterDescription, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> UnregisterAdapter(global::MMIStandard.MAdapterDescription adapterDescription, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -122,7 +122,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.UnregisterAdapter(adapterDescription!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.UnregisterAdapter(adapterDescription));
         }
         catch (Exception exception)
         {
@@ -131,7 +131,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> RegisterService(global::MMIStandard.MServiceDescription? serviceDescription, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> RegisterService(global::MMIStandard.MServiceDescription serviceDescription, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -139,7 +139,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.RegisterService(serviceDescription!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.RegisterService(serviceDescription));
         }
         catch (Exception exception)
         {
@@ -148,7 +148,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> UnregisterService(global::MMIStandard.MServiceDescription? serviceDescription, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> UnregisterService(global::MMIStandard.MServiceDescription serviceDescription, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -156,7 +156,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.UnregisterService(serviceDescription!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.UnregisterService(serviceDescription));
         }
         catch (Exception exception)
         {
@@ -165,7 +165,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<string> CreateSessionID(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<string> CreateSessionID(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -173,7 +173,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.CreateSessionID(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.CreateSessionID(properties));
         }
         catch (Exception exception)
         {

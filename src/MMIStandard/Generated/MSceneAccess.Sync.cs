@@ -6,7 +6,7 @@ using System;
 using System.Collections.Generic;
 using System.Threading;
 
-#nullable enable
+#nullable disable
 #pragma warning disable IDE1006  // parts of the code use IDL spelling
 
 namespace MMIStandard
@@ -114,7 +114,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Setup(global::MMIStandard.MAvatarDescription? avatar, Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Setup(global::MMIStandard.MAvatarDescription avatar, Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -122,7 +122,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Setup(avatar!, properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Setup(avatar, properties));
         }
         catch (Exception exception)
         {
@@ -131,7 +131,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<Dictionary<string, string>> Consume(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<Dictionary<string, string>> Consume(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -139,7 +139,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Consume(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Consume(properties));
         }
         catch (Exception exception)
         {
@@ -148,7 +148,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -156,7 +156,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(properties));
         }
         catch (Exception exception)
         {
@@ -165,7 +165,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Restart(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Restart(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -173,7 +173,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Restart(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Restart(properties));
         }
         catch (Exception exception)
         {
@@ -199,7 +199,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MSceneObject> GetSceneObjectByID(string? id, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MSceneObject> GetSceneObjectByID(string id, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -207,7 +207,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetSceneObjectByID(id!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetSceneObjectByID(id));
         }
         catch (Exception exception)
         {
@@ -216,7 +216,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MSceneObject> GetSceneObjectByName(string? name, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MSceneObject> GetSceneObjectByName(string name, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -224,7 +224,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetSceneObjectByName(name!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetSceneObjectByName(name));
         }
         catch (Exception exception)
         {
@@ -233,7 +233,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MSceneObject>> GetSceneObjectsInRange(global::MMIStandard.MVector3? position, double range, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MSceneObject>> GetSceneObjectsInRange(global::MMIStandard.MVector3 position, double range, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -241,7 +241,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetSceneObjectsInRange(position!, range));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetSceneObjectsInRange(position, range));
         }
         catch (Exception exception)
         {
@@ -267,7 +267,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MCollider> GetColliderById(string? id, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MCollider> GetColliderById(string id, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -275,7 +275,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetColliderById(id!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetColliderById(id));
         }
         catch (Exception exception)
         {
@@ -284,7 +284,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MCollider>> GetCollidersInRange(global::MMIStandard.MVector3? position, double range, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MCollider>> GetCollidersInRange(global::MMIStandard.MVector3 position, double range, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -292,7 +292,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetCollidersInRange(position!, range));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetCollidersInRange(position, range));
         }
         catch (Exception exception)
         {
@@ -318,7 +318,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MMesh> GetMeshByID(string? id, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MMesh> GetMeshByID(string id, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -326,7 +326,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetMeshByID(id!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetMeshByID(id));
         }
         catch (Exception exception)
         {
@@ -352,7 +352,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MTransform> GetTransformByID(string? id, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MTransform> GetTransformByID(string id, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -360,7 +360,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetTransformByID(id!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetTransformByID(id));
         }
         catch (Exception exception)
         {
@@ -386,7 +386,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatar> GetAvatarByID(string? id, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatar> GetAvatarByID(string id, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -394,7 +394,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAvatarByID(id!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAvatarByID(id));
         }
         catch (Exception exception)
         {
@@ -403,7 +403,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatar> GetAvatarByName(string? name, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatar> GetAvatarByName(string name, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -411,7 +411,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAvatarByName(name!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAvatarByName(name));
         }
         catch (Exception exception)
         {
@@ -420,7 +420,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MAvatar>> GetAvatarsInRange(global::MMIStandard.MVector3? position, double distance, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MAvatar>> GetAvatarsInRange(global::MMIStandard.MVector3 position, double distance, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -428,7 +428,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAvatarsInRange(position!, distance));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAvatarsInRange(position, distance));
         }
         catch (Exception exception)
         {
@@ -505,7 +505,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<byte[]> GetData(string? fileFormat, string? selection, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<byte[]> GetData(string fileFormat, string selection, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -513,7 +513,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetData(fileFormat!, selection!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetData(fileFormat, selection));
         }
         catch (Exception exception)
         {
@@ -539,7 +539,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MAttachment>> GetAttachmentsByID(string? id, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MAttachment>> GetAttachmentsByID(string id, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -547,7 +547,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAttachmentsByID(id!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAttachmentsByID(id));
         }
         catch (Exception exception)
         {
@@ -556,7 +556,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MAttachment>> GetAttachmentsByName(string? name, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MAttachment>> GetAttachmentsByName(string name, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -564,7 +564,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAttachmentsByName(name!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAttachmentsByName(name));
         }
         catch (Exception exception)
         {
@@ -573,7 +573,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MAttachment>> GetAttachmentsChildrenRecursive(string? id, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MAttachment>> GetAttachmentsChildrenRecursive(string id, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -581,7 +581,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAttachmentsChildrenRecursive(id!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAttachmentsChildrenRecursive(id));
         }
         catch (Exception exception)
         {
@@ -590,7 +590,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MAttachment>> GetAttachmentsParentsRecursive(string? id, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MAttachment>> GetAttachmentsParentsRecursive(string id, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -598,7 +598,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAttachmentsParentsRecursive(id!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAttachmentsParentsRecursive(id));
         }
         catch (Exception exception)
         {

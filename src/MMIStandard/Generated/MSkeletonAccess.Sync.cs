@@ -6,7 +6,7 @@ using System;
 using System.Collections.Generic;
 using System.Threading;
 
-#nullable enable
+#nullable disable
 #pragma warning disable IDE1006  // parts of the code use IDL spelling
 
 namespace MMIStandard
@@ -108,7 +108,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Setup(global::MMIStandard.MAvatarDescription? avatar, Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Setup(global::MMIStandard.MAvatarDescription avatar, Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -116,7 +116,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Setup(avatar!, properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Setup(avatar, properties));
         }
         catch (Exception exception)
         {
@@ -125,7 +125,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<Dictionary<string, string>> Consume(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<Dictionary<string, string>> Consume(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -133,7 +133,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Consume(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Consume(properties));
         }
         catch (Exception exception)
         {
@@ -142,7 +142,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -150,7 +150,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(properties));
         }
         catch (Exception exception)
         {
@@ -159,7 +159,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Restart(Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Restart(Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -167,7 +167,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Restart(properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Restart(properties));
         }
         catch (Exception exception)
         {
@@ -176,7 +176,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task InitializeAnthropometry(global::MMIStandard.MAvatarDescription? description, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task InitializeAnthropometry(global::MMIStandard.MAvatarDescription description, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -184,7 +184,7 @@ namespace MMIStandard
         }
         try
         {
-          _implementation.InitializeAnthropometry(description!);
+          _implementation.InitializeAnthropometry(description);
           return global::System.Threading.Tasks.Task.CompletedTask;
         }
         catch (Exception exception)
@@ -194,7 +194,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatarDescription> GetAvatarDescription(string? avatarID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatarDescription> GetAvatarDescription(string avatarID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -202,7 +202,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAvatarDescription(avatarID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetAvatarDescription(avatarID));
         }
         catch (Exception exception)
         {
@@ -211,7 +211,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task SetAnimatedJoints(string? avatarID, List<global::MMIStandard.MJointType>? joints, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task SetAnimatedJoints(string avatarID, List<global::MMIStandard.MJointType> joints, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -219,7 +219,7 @@ namespace MMIStandard
         }
         try
         {
-          _implementation.SetAnimatedJoints(avatarID!, joints!);
+          _implementation.SetAnimatedJoints(avatarID, joints);
           return global::System.Threading.Tasks.Task.CompletedTask;
         }
         catch (Exception exception)
@@ -229,7 +229,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task SetChannelData(global::MMIStandard.MAvatarPostureValues? values, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task SetChannelData(global::MMIStandard.MAvatarPostureValues values, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -237,7 +237,7 @@ namespace MMIStandard
         }
         try
         {
-          _implementation.SetChannelData(values!);
+          _implementation.SetChannelData(values);
           return global::System.Threading.Tasks.Task.CompletedTask;
         }
         catch (Exception exception)
@@ -247,7 +247,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatarPosture> GetCurrentGlobalPosture(string? avatarID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatarPosture> GetCurrentGlobalPosture(string avatarID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -255,7 +255,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetCurrentGlobalPosture(avatarID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetCurrentGlobalPosture(avatarID));
         }
         catch (Exception exception)
         {
@@ -264,7 +264,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatarPosture> GetCurrentLocalPosture(string? avatarID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatarPosture> GetCurrentLocalPosture(string avatarID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -272,7 +272,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetCurrentLocalPosture(avatarID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetCurrentLocalPosture(avatarID));
         }
         catch (Exception exception)
         {
@@ -281,7 +281,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatarPostureValues> GetCurrentPostureValues(string? avatarID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatarPostureValues> GetCurrentPostureValues(string avatarID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -289,7 +289,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetCurrentPostureValues(avatarID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetCurrentPostureValues(avatarID));
         }
         catch (Exception exception)
         {
@@ -298,7 +298,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatarPostureValues> GetCurrentPostureValuesPartial(string? avatarID, List<global::MMIStandard.MJointType>? joints, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatarPostureValues> GetCurrentPostureValuesPartial(string avatarID, List<global::MMIStandard.MJointType> joints, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -306,7 +306,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetCurrentPostureValuesPartial(avatarID!, joints!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetCurrentPostureValuesPartial(avatarID, joints));
         }
         catch (Exception exception)
         {
@@ -315,7 +315,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MVector3>> GetCurrentJointPositions(string? avatarID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MVector3>> GetCurrentJointPositions(string avatarID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -323,7 +323,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetCurrentJointPositions(avatarID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetCurrentJointPositions(avatarID));
         }
         catch (Exception exception)
         {
@@ -332,7 +332,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> GetRootPosition(string? avatarID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> GetRootPosition(string avatarID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -340,7 +340,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetRootPosition(avatarID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetRootPosition(avatarID));
         }
         catch (Exception exception)
         {
@@ -349,7 +349,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> GetRootRotation(string? avatarID, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> GetRootRotation(string avatarID, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -357,7 +357,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetRootRotation(avatarID!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetRootRotation(avatarID));
         }
         catch (Exception exception)
         {
@@ -366,7 +366,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> GetGlobalJointPosition(string? avatarId, global::MMIStandard.MJointType joint, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> GetGlobalJointPosition(string avatarId, global::MMIStandard.MJointType joint, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -374,7 +374,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetGlobalJointPosition(avatarId!, joint));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetGlobalJointPosition(avatarId, joint));
         }
         catch (Exception exception)
         {
@@ -383,7 +383,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> GetGlobalJointRotation(string? avatarId, global::MMIStandard.MJointType joint, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> GetGlobalJointRotation(string avatarId, global::MMIStandard.MJointType joint, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -391,7 +391,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetGlobalJointRotation(avatarId!, joint));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetGlobalJointRotation(avatarId, joint));
         }
         catch (Exception exception)
         {
@@ -400,7 +400,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> GetLocalJointPosition(string? avatarId, global::MMIStandard.MJointType joint, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MVector3> GetLocalJointPosition(string avatarId, global::MMIStandard.MJointType joint, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -408,7 +408,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetLocalJointPosition(avatarId!, joint));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetLocalJointPosition(avatarId, joint));
         }
         catch (Exception exception)
         {
@@ -417,7 +417,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> GetLocalJointRotation(string? avatarId, global::MMIStandard.MJointType joint, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MQuaternion> GetLocalJointRotation(string avatarId, global::MMIStandard.MJointType joint, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -425,7 +425,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetLocalJointRotation(avatarId!, joint));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetLocalJointRotation(avatarId, joint));
         }
         catch (Exception exception)
         {
@@ -434,7 +434,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task SetRootPosition(string? avatarId, global::MMIStandard.MVector3? position, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task SetRootPosition(string avatarId, global::MMIStandard.MVector3 position, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -442,7 +442,7 @@ namespace MMIStandard
         }
         try
         {
-          _implementation.SetRootPosition(avatarId!, position!);
+          _implementation.SetRootPosition(avatarId, position);
           return global::System.Threading.Tasks.Task.CompletedTask;
         }
         catch (Exception exception)
@@ -452,7 +452,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task SetRootRotation(string? avatarId, global::MMIStandard.MQuaternion? rotation, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task SetRootRotation(string avatarId, global::MMIStandard.MQuaternion rotation, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -460,7 +460,7 @@ namespace MMIStandard
         }
         try
         {
-          _implementation.SetRootRotation(avatarId!, rotation!);
+          _implementation.SetRootRotation(avatarId, rotation);
           return global::System.Threading.Tasks.Task.CompletedTask;
         }
         catch (Exception exception)
@@ -470,7 +470,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task SetGlobalJointPosition(string? avatarId, global::MMIStandard.MJointType joint, global::MMIStandard.MVector3? position, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task SetGlobalJointPosition(string avatarId, global::MMIStandard.MJointType joint, global::MMIStandard.MVector3 position, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -478,7 +478,7 @@ namespace MMIStandard
         }
         try
         {
-          _implementation.SetGlobalJointPosition(avatarId!, joint, position!);
+          _implementation.SetGlobalJointPosition(avatarId, joint, position);
           return global::System.Threading.Tasks.Task.CompletedTask;
         }
         catch (Exception exception)
@@ -488,7 +488,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task SetGlobalJointRotation(string? avatarId, global::MMIStandard.MJointType joint, global::MMIStandard.MQuaternion? rotation, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task SetGlobalJointRotation(string avatarId, global::MMIStandard.MJointType joint, global::MMIStandard.MQuaternion rotation, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -496,7 +496,7 @@ namespace MMIStandard
         }
         try
         {
-          _implementation.SetGlobalJointRotation(avatarId!, joint, rotation!);
+          _implementation.SetGlobalJointRotation(avatarId, joint, rotation);
           return global::System.Threading.Tasks.Task.CompletedTask;
         }
         catch (Exception exception)
@@ -506,7 +506,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task SetLocalJointPosition(string? avatarId, global::MMIStandard.MJointType joint, global::MMIStandard.MVector3? position, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task SetLocalJointPosition(string avatarId, global::MMIStandard.MJointType joint, global::MMIStandard.MVector3 position, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -514,7 +514,7 @@ namespace MMIStandard
         }
         try
         {
-          _implementation.SetLocalJointPosition(avatarId!, joint, position!);
+          _implementation.SetLocalJointPosition(avatarId, joint, position);
           return global::System.Threading.Tasks.Task.CompletedTask;
         }
         catch (Exception exception)
@@ -524,7 +524,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task SetLocalJointRotation(string? avatarId, global::MMIStandard.MJointType joint, global::MMIStandard.MQuaternion? rotation, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task SetLocalJointRotation(string avatarId, global::MMIStandard.MJointType joint, global::MMIStandard.MQuaternion rotation, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -532,7 +532,7 @@ namespace MMIStandard
         }
         try
         {
-          _implementation.SetLocalJointRotation(avatarId!, joint, rotation!);
+          _implementation.SetLocalJointRotation(avatarId, joint, rotation);
           return global::System.Threading.Tasks.Task.CompletedTask;
         }
         catch (Exception exception)
@@ -542,7 +542,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatarPostureValues> RecomputeCurrentPostureValues(string? avatarId, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MAvatarPostureValues> RecomputeCurrentPostureValues(string avatarId, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -550,7 +550,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.RecomputeCurrentPostureValues(avatarId!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.RecomputeCurrentPostureValues(avatarId));
         }
         catch (Exception exception)
         {

@@ -6,7 +6,7 @@ using System;
 using System.Collections.Generic;
 using System.Threading;
 
-#nullable enable
+#nullable disable
 #pragma warning disable IDE1006  // parts of the code use IDL spelling
 
 namespace MMIStandard
@@ -50,7 +50,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Initialize(global::MMIStandard.MAvatarDescription? avatarDescription, Dictionary<string, string>? properties, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Initialize(global::MMIStandard.MAvatarDescription avatarDescription, Dictionary<string, string> properties, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -58,7 +58,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Initialize(avatarDescription!, properties!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Initialize(avatarDescription, properties));
         }
         catch (Exception exception)
         {
@@ -67,7 +67,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> AssignInstruction(global::MMIStandard.MInstruction? motionInstruction, global::MMIStandard.MSimulationState? simulationState, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> AssignInstruction(global::MMIStandard.MInstruction motionInstruction, global::MMIStandard.MSimulationState simulationState, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -75,7 +75,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.AssignInstruction(motionInstruction!, simulationState!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.AssignInstruction(motionInstruction, simulationState));
         }
         catch (Exception exception)
         {
@@ -84,7 +84,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MSimulationResult> DoStep(double time, global::MMIStandard.MSimulationState? simulationState, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MSimulationResult> DoStep(double time, global::MMIStandard.MSimulationState simulationState, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -92,7 +92,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.DoStep(time, simulationState!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.DoStep(time, simulationState));
         }
         catch (Exception exception)
         {
@@ -101,7 +101,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MConstraint>> GetBoundaryConstraints(global::MMIStandard.MInstruction? instruction, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<List<global::MMIStandard.MConstraint>> GetBoundaryConstraints(global::MMIStandard.MInstruction instruction, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -109,7 +109,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetBoundaryConstraints(instruction!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.GetBoundaryConstraints(instruction));
         }
         catch (Exception exception)
         {
@@ -118,7 +118,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> CheckPrerequisites(global::MMIStandard.MInstruction? instruction, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> CheckPrerequisites(global::MMIStandard.MInstruction instruction, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -126,7 +126,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.CheckPrerequisites(instruction!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.CheckPrerequisites(instruction));
         }
         catch (Exception exception)
         {
@@ -135,7 +135,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Abort(string? instructionId, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Abort(string instructionId, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -143,7 +143,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Abort(instructionId!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Abort(instructionId));
         }
         catch (Exception exception)
         {
@@ -152,7 +152,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(Dictionary<string, string>? parameters, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> Dispose(Dictionary<string, string> parameters, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -160,7 +160,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(parameters!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.Dispose(parameters));
         }
         catch (Exception exception)
         {
@@ -186,7 +186,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> RestoreCheckpoint(byte[]? data, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<global::MMIStandard.MBoolResponse> RestoreCheckpoint(byte[] data, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -194,7 +194,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.RestoreCheckpoint(data!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.RestoreCheckpoint(data));
         }
         catch (Exception exception)
         {
@@ -203,7 +203,7 @@ namespace MMIStandard
       }
 
       /// <inheritdoc/>
-      public global::System.Threading.Tasks.Task<Dictionary<string, string>> ExecuteFunction(string? name, Dictionary<string, string>? parameters, CancellationToken cancellationToken = default)
+      public global::System.Threading.Tasks.Task<Dictionary<string, string>> ExecuteFunction(string name, Dictionary<string, string> parameters, CancellationToken cancellationToken = default)
       {
         if (cancellationToken.IsCancellationRequested)
         {
@@ -211,7 +211,7 @@ namespace MMIStandard
         }
         try
         {
-          return global::System.Threading.Tasks.Task.FromResult(_implementation.ExecuteFunction(name!, parameters!));
+          return global::System.Threading.Tasks.Task.FromResult(_implementation.ExecuteFunction(name, parameters));
         }
         catch (Exception exception)
         {
