@@ -193,7 +193,9 @@ internal sealed class IdlEnumConverter : JsonConverter
         if (!Enum.IsDefined(type, value))
         {
             // Refuse instead of writing a number nobody can read back as a name.
-            throw new JsonSerializationException($"{Convert.ToInt64(value, CultureInfo.InvariantCulture)} is not a value of {type.Name}.");
+            throw new JsonSerializationException(
+                $"{Convert.ToInt64(value, CultureInfo.InvariantCulture)} is not a value of {type.Name}; use one of {string.Join(", ", Enum.GetNames(type))}.",
+                writer.Path, 0, 0, null);
         }
 
         writer.WriteValue(Enum.GetName(type, value));

@@ -133,7 +133,16 @@ public static class Manifest
         where T : class
     {
         ArgumentNullException.ThrowIfNull(path);
-        var text = Write(description);
+        string text;
+        try
+        {
+            text = Write(description);
+        }
+        catch (ManifestException e)
+        {
+            throw new ManifestException(path, null, null, e.FieldPath, e.Reason + " Nothing was written.", e);
+        }
+
         var full = Path.GetFullPath(path);
         var temp = Path.Combine(Path.GetDirectoryName(full) ?? ".", $".{Path.GetFileName(full)}.{Guid.NewGuid():N}.tmp");
         try

@@ -162,10 +162,15 @@ public sealed class MmuPackage
                 CopyAll(destination, file => File.OpenRead(file.Location));
             }
         }
-        catch (Exception e) when (e is IOException or UnauthorizedAccessException or InvalidDataException or MmuPackageException)
+        catch (MmuPackageException)
         {
             Cleanup(destination, created);
-            throw e as MmuPackageException ?? new MmuPackageException(SourcePath, $"extracting to '{destination}' failed ({e.Message}); nothing was kept.", e);
+            throw;
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException or InvalidDataException)
+        {
+            Cleanup(destination, created);
+            throw new MmuPackageException(SourcePath, $"extracting to '{destination}' failed ({e.Message}); nothing was kept.", e);
         }
 
         return Open(destination);

@@ -108,6 +108,17 @@ public class ManifestErrorTests
     }
 
     [Fact]
+    public void Absurd_nesting_in_an_unknown_key_is_refused_not_followed()
+    {
+        var json = "{ \"Extra\": " + new string('[', 200) + new string(']', 200) + " }";
+
+        var e = Assert.Throws<ManifestException>(() => Manifest.ParseMmuDescription(json));
+
+        Assert.Contains("depth", e.Message, StringComparison.OrdinalIgnoreCase);
+        Assert.Equal(1, e.LineNumber);
+    }
+
+    [Fact]
     public void Metadata_keys_do_not_steer_object_creation()
     {
         var d = Manifest.ParseMmuDescription("{ \"$type\": \"System.IO.FileInfo, System.IO\", \"$id\": \"1\", \"Name\": \"X\" }");

@@ -99,7 +99,9 @@ public class ManifestWriteTests
 
             var e = Assert.Throws<ManifestException>(() => Manifest.WriteFile(d, path));
 
-            Assert.Contains("42", e.Message);
+            Assert.Contains("42 is not a value of MDependencyType", e.Message);
+            Assert.Equal(path, e.SourceName);
+            Assert.Equal("Dependencies[0].Type", e.FieldPath);
             Assert.Equal("{ \"Name\": \"old\" }", File.ReadAllText(path));
             Assert.Single(Directory.GetFiles(folder));
         }
@@ -155,5 +157,7 @@ public class ManifestWriteTests
 
         var e = Assert.Throws<ManifestException>(() => Serialization.FromJsonString<MVersion>("{\"Major\":\"1\"}"));
         Assert.Equal("Major", e.FieldPath);
+        Assert.Null(Serialization.FromJsonString<MVersion>("null"));
+        Assert.Contains("null is not allowed here", Assert.Throws<ManifestException>(() => Serialization.FromJsonString<double>("null")).Message);
     }
 }

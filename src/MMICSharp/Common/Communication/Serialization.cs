@@ -23,12 +23,19 @@ public static class Serialization
     /// <summary>Reads a value from JSON with the manifest rules (strict JSON types, unknown keys and <c>__isset</c> ignored).</summary>
     /// <typeparam name="T">Any IDL struct, collection or primitive.</typeparam>
     /// <param name="data">JSON text.</param>
-    /// <returns>The value (<see langword="default"/> for the JSON literal <c>null</c>).</returns>
+    /// <returns>The value (<see langword="null"/> for the JSON literal <c>null</c> when <typeparamref name="T"/> allows it).</returns>
     /// <exception cref="ManifestException">The text is not valid JSON for <typeparamref name="T"/>; the message names line, column and field.</exception>
     public static T FromJsonString<T>(string data)
     {
         ArgumentNullException.ThrowIfNull(data);
         using var text = new StringReader(IdlJson.WithoutBom(data));
-        return (T)IdlJson.Deserialize(text, typeof(T), Manifest.StringSourceName, requireObject: false)!;
+        var value = IdlJson.Deserialize(text, typeof(T), Manifest.StringSourceName, requireObject: false);
+        if (value is null && typeof(T).IsValueType && Nullable.GetUnderlyingType(typeof(T)) is null)
+        {
+            // Unboxing null would throw a NullReferenceException that says nothing about the input.
+            throw new ManifestException(Manifest.StringSourceName, null, null, string.Empty, $"null is not a value of {typeof(T).Name}.");
+        }
+
+        return (T)value!;
     }
 }
