@@ -35,8 +35,10 @@ public sealed class MmuPackage
     };
 
     private MmuPackage(string sourcePath, bool isZip, string rootFolderName, MMUDescription description,
-        ManifestValidationResult validation, IReadOnlyList<MmuPackageFile> files, MmuPackageFile descriptionFile, MmuPackageFile assemblyFile)
+        ManifestValidationResult validation, IReadOnlyList<MmuPackageFile> files, IReadOnlyList<string> folders,
+        MmuPackageFile descriptionFile, MmuPackageFile assemblyFile)
     {
+        Folders = folders;
         SourcePath = sourcePath;
         IsZip = isZip;
         RootFolderName = rootFolderName;
@@ -77,6 +79,9 @@ public sealed class MmuPackage
     /// <summary>Every file below the package root, in ordinal order of <see cref="MmuPackageFile.RelativePath"/>.</summary>
     public IReadOnlyList<MmuPackageFile> Files { get; }
 
+    /// <summary>Every folder below the package root (relative, <c>/</c> separators), so empty user folders survive <see cref="ExtractTo"/>.</summary>
+    public IReadOnlyList<string> Folders { get; }
+
     /// <summary>The description.json.</summary>
     public MmuPackageFile DescriptionFile { get; }
 
@@ -103,7 +108,14 @@ public sealed class MmuPackage
         var full = Path.GetFullPath(path);
         if (Directory.Exists(full))
         {
-            return FromEntries(full, isZip: false, ListFolder(full), entry => File.OpenRead(entry.Location));
+            try
+            {
+                return FromEntries(full, isZip: false, ListFolder(full), entry => File.OpenRead(entry.Location));
+            }
+            catch (Exception e) when (e is IOException or UnauthorizedAccessException)
+            {
+                throw new MmuPackageException(full, $"the folder cannot be read ({e.Message}).", e);
+            }
         }
 
         if (!File.Exists(full))
@@ -178,21 +190,29 @@ public sealed class MmuPackage
 
     private void CopyAll(string destination, Func<MmuPackageFile, Stream> open)
     {
-        var prefix = destination.EndsWith(Path.DirectorySeparatorChar) ? destination : destination + Path.DirectorySeparatorChar;
+        foreach (var folder in Folders)
+        {
+            Directory.CreateDirectory(Target(destination, folder));
+        }
+
         foreach (var file in Files)
         {
-            // Open already refused unsafe names; this re-check guards against a path that only resolves badly on this OS.
-            var target = Path.GetFullPath(Path.Combine(destination, file.RelativePath.Replace('/', Path.DirectorySeparatorChar)));
-            if (!target.StartsWith(prefix, StringComparison.Ordinal))
-            {
-                throw new MmuPackageException(SourcePath, $"'{file.RelativePath}' would be written outside '{destination}'.");
-            }
-
+            var target = Target(destination, file.RelativePath);
             Directory.CreateDirectory(Path.GetDirectoryName(target)!);
             using var input = open(file);
             using var output = new FileStream(target, FileMode.CreateNew, FileAccess.Write);
             CopyExactly(input, output, file);
         }
+    }
+
+    private string Target(string destination, string relativePath)
+    {
+        // Open already refused unsafe names; this re-check guards against a path that only resolves badly on this OS.
+        var prefix = destination.EndsWith(Path.DirectorySeparatorChar) ? destination : destination + Path.DirectorySeparatorChar;
+        var target = Path.GetFullPath(Path.Combine(destination, relativePath.Replace('/', Path.DirectorySeparatorChar)));
+        return target.StartsWith(prefix, StringComparison.Ordinal)
+            ? target
+            : throw new MmuPackageException(SourcePath, $"'{relativePath}' would be written outside '{destination}'.");
     }
 
     /// <summary>Copies at most the declared length, so a zip whose data is larger than its header says cannot fill the disk.</summary>
@@ -248,7 +268,7 @@ public sealed class MmuPackage
         }
     }
 
-    private sealed record Entry(string Path, string Location, long Length);
+    private sealed record Entry(string Path, string Location, long Length, bool IsFolder = false);
 
     private static List<Entry> ListFolder(string folder)
     {
@@ -267,10 +287,9 @@ public sealed class MmuPackage
                 }
             }
 
-            if (info is FileInfo file)
-            {
-                entries.Add(new Entry(Relative(folder, file.FullName), file.FullName, file.Length));
-            }
+            entries.Add(info is FileInfo file
+                ? new Entry(Relative(folder, file.FullName), file.FullName, file.Length)
+                : new Entry(Relative(folder, info.FullName), info.FullName, 0, IsFolder: true));
         }
 
         return entries;
@@ -298,10 +317,7 @@ public sealed class MmuPackage
                 throw new MmuPackageException(zipPath, $"the entry '{name}' occurs more than once (names are compared ignoring case).");
             }
 
-            if (!isFolder)
-            {
-                entries.Add(new Entry(normalized, name, entry.Length));
-            }
+            entries.Add(new Entry(normalized, name, entry.Length, isFolder));
         }
 
         return entries;
@@ -330,8 +346,9 @@ public sealed class MmuPackage
         return string.Join('/', segments);
     }
 
-    private static MmuPackage FromEntries(string source, bool isZip, List<Entry> entries, Func<Entry, Stream> open)
+    private static MmuPackage FromEntries(string source, bool isZip, List<Entry> allEntries, Func<Entry, Stream> open)
     {
+        var entries = allEntries.Where(e => !e.IsFolder).ToList();
         var descriptions = entries.Where(e => string.Equals(FileName(e.Path), Manifest.FileName, StringComparison.OrdinalIgnoreCase)).ToList();
         if (descriptions.Count == 0)
         {
@@ -370,6 +387,12 @@ public sealed class MmuPackage
                 MediaExtensions.TryGetValue(Path.GetExtension(e.Path), out var kind) ? kind : null))
             .OrderBy(f => f.RelativePath, StringComparer.Ordinal)
             .ToArray();
+        // Folder entries outside the root hold nothing (files there were refused above), so they are not kept.
+        var folders = allEntries
+            .Where(e => e.IsFolder && e.Path.StartsWith(rootPrefix, StringComparison.Ordinal) && e.Path.Length > rootPrefix.Length)
+            .Select(e => e.Path[rootPrefix.Length..])
+            .Order(StringComparer.Ordinal)
+            .ToArray();
         var descriptionFile = files.Single(f => f.Location == descriptionEntry.Location);
 
         var description = ReadDescription(source, isZip, descriptionEntry, open);
@@ -381,7 +404,7 @@ public sealed class MmuPackage
 
         description.ID = validation.Id;
         var assembly = FindAssembly(source, description.AssemblyName, files);
-        return new MmuPackage(source, isZip, root, description, validation, files, descriptionFile, assembly);
+        return new MmuPackage(source, isZip, root, description, validation, files, folders, descriptionFile, assembly);
     }
 
     private static MMUDescription ReadDescription(string source, bool isZip, Entry entry, Func<Entry, Stream> open)

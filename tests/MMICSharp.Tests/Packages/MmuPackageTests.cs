@@ -24,6 +24,7 @@ public sealed class MmuPackageTests : IDisposable
         ("ReachMMU/thumbnail.gif", [5, 6]),
         ("ReachMMU/video.mp4", [7, 8, 9, 10]),
         ("ReachMMU/user/notes.txt", [11]),
+        ("ReachMMU/user/empty/", null),
     ];
 
     [Fact]
@@ -82,6 +83,7 @@ public sealed class MmuPackageTests : IDisposable
         var flat = scratch.Tree("flat", [("description.json", Json(Description())), ("ReachMMU.dll", Dll("ReachMMU"))]);
         var rooted = scratch.Tree("rooted", [("ReachMMU/description.json", Json(Description())), ("ReachMMU/ReachMMU.dll", Dll("ReachMMU"))]);
         var withMedia = scratch.Tree("media", LayoutCEntries().Where(e => e.Item2 is not null).Select(e => (e.Item1, e.Item2!)));
+        Directory.CreateDirectory(Path.Combine(withMedia, "ReachMMU", "user", "empty"));
 
         var a = MmuPackage.Open(flat);
         var b = MmuPackage.Open(rooted);
@@ -95,6 +97,7 @@ public sealed class MmuPackageTests : IDisposable
         Assert.Equal(Path.Combine(rooted, "ReachMMU"), b.Root);
         Assert.True(File.Exists(b.AssemblyFile.Location));
         Assert.Equal(4, c.MediaFiles.Count);
+        Assert.Equal(["bin", "images", "user", "user/empty"], c.Folders);
         Assert.Equal(Path.Combine(withMedia, "ReachMMU", "bin", "ReachMMU.dll"), c.AssemblyFile.Location);
     }
 
@@ -112,6 +115,8 @@ public sealed class MmuPackageTests : IDisposable
         Assert.Equal(Dll("ReachMMU"), File.ReadAllBytes(extracted.AssemblyFile.Location));
         Assert.Equal(new byte[] { 7, 8, 9, 10 }, File.ReadAllBytes(Path.Combine(destination, "video.mp4")));
         Assert.Equal(8, Directory.GetFiles(destination, "*", SearchOption.AllDirectories).Length);
+        Assert.True(Directory.Exists(Path.Combine(destination, "user", "empty")));
+        Assert.Equal(["bin", "images", "user", "user/empty"], extracted.Folders);
     }
 
     [Fact]
