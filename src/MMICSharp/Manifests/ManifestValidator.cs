@@ -171,23 +171,17 @@ public static partial class ManifestValidator
 
     private static bool CheckRelativeFile(List<ManifestDiagnostic> found, string fileName, string field)
     {
-        var value = fileName.Trim();
-        var segments = value.Split('/', '\\');
-        if (Path.IsPathRooted(value) || value.StartsWith('/') || value.StartsWith('\\') || (value.Length > 1 && value[1] == ':'))
+        if (RelativeFilePath.Problem(fileName) is { } problem)
         {
-            Error(found, field, $"\"{fileName}\" is an absolute path; give the file name inside the package.");
+            Error(found, field, $"\"{fileName}\" {problem}; give the file name inside the package.");
             return false;
         }
 
-        if (segments.Any(s => s == ".."))
+        var name = RelativeFilePath.Normalize(fileName);
+        name = name[(name.LastIndexOf('/') + 1)..];
+        if (string.IsNullOrEmpty(Path.GetExtension(name)))
         {
-            Error(found, field, $"\"{fileName}\" points outside the package (..); give the file name inside the package.");
-            return false;
-        }
-
-        if (string.IsNullOrEmpty(Path.GetExtension(segments[^1])))
-        {
-            Error(found, field, $"\"{fileName}\" has no extension; the paper requires the full file name, for example \"{segments[^1]}.dll\".");
+            Error(found, field, $"\"{fileName}\" has no extension; the paper requires the full file name, for example \"{name}.dll\".");
             return false;
         }
 

@@ -215,8 +215,19 @@ public sealed class MmuPackage
             : throw new MmuPackageException(SourcePath, $"'{relativePath}' would be written outside '{destination}'.");
     }
 
-    /// <summary>Copies at most the declared length, so a zip whose data is larger than its header says cannot fill the disk.</summary>
+    /// <summary>Copies the declared length and no more, so a zip whose data is larger than its header says cannot fill the disk.</summary>
     private void CopyExactly(Stream input, Stream output, MmuPackageFile file)
+    {
+        var total = CopyAtMost(input, output, file.Length,
+            () => new MmuPackageException(SourcePath, $"'{file.RelativePath}' holds more data than its declared {file.Length} bytes."));
+        if (total != file.Length)
+        {
+            throw new MmuPackageException(SourcePath, $"'{file.RelativePath}' changed since the package was opened ({total} bytes instead of {file.Length}).");
+        }
+    }
+
+    /// <summary>Copies until the end of <paramref name="input"/> and returns the byte count; throws as soon as more than <paramref name="max"/> bytes arrive.</summary>
+    private static long CopyAtMost(Stream input, Stream output, long max, Func<MmuPackageException> tooLong)
     {
         var buffer = new byte[81920];
         long total = 0;
@@ -224,18 +235,15 @@ public sealed class MmuPackage
         while ((read = input.Read(buffer, 0, buffer.Length)) > 0)
         {
             total += read;
-            if (total > file.Length)
+            if (total > max)
             {
-                throw new MmuPackageException(SourcePath, $"'{file.RelativePath}' holds more data than its declared {file.Length} bytes.");
+                throw tooLong();
             }
 
             output.Write(buffer, 0, read);
         }
 
-        if (total != file.Length)
-        {
-            throw new MmuPackageException(SourcePath, $"'{file.RelativePath}' changed since the package was opened ({total} bytes instead of {file.Length}).");
-        }
+        return total;
     }
 
     private static void Cleanup(string destination, bool created)
@@ -324,27 +332,10 @@ public sealed class MmuPackage
     }
 
     /// <summary>Refuses names that could escape the extraction folder and returns the name with <c>/</c> separators, without <c>.</c> or empty segments.</summary>
-    private static string Normalize(string zipPath, string name)
-    {
-        var unified = name.Replace('\\', '/');
-        if (unified.StartsWith('/') || (unified.Length >= 2 && unified[1] == ':'))
-        {
-            throw new MmuPackageException(zipPath, $"the entry '{name}' has an absolute path; entries must be relative to the top of the archive.");
-        }
-
-        var segments = unified.Split('/', StringSplitOptions.RemoveEmptyEntries).Where(s => s != ".").ToArray();
-        if (segments.Contains(".."))
-        {
-            throw new MmuPackageException(zipPath, $"the entry '{name}' contains '..' and would be extracted outside the target folder (zip-slip).");
-        }
-
-        if (segments.Any(s => s.Contains(':') || s.Any(char.IsControl)))
-        {
-            throw new MmuPackageException(zipPath, $"the entry '{name}' contains ':' or control characters, which are not valid in file names.");
-        }
-
-        return string.Join('/', segments);
-    }
+    private static string Normalize(string zipPath, string name) =>
+        RelativeFilePath.Problem(name) is { } problem
+            ? throw new MmuPackageException(zipPath, $"the entry '{name}' {problem}.")
+            : RelativeFilePath.Normalize(name);
 
     private static MmuPackage FromEntries(string source, bool isZip, List<Entry> allEntries, Func<Entry, Stream> open)
     {
@@ -418,25 +409,16 @@ public sealed class MmuPackage
         using var stream = open(entry);
         // The length check above trusts the zip header; the bounded copy makes the limit hold for the real data too.
         using var limited = new MemoryStream();
-        var buffer = new byte[16384];
-        int read;
-        while ((read = stream.Read(buffer, 0, buffer.Length)) > 0)
-        {
-            if (limited.Length + read > MaxDescriptionBytes)
-            {
-                throw new MmuPackageException(source, $"{entry.Path} is larger than {MaxDescriptionBytes} bytes.");
-            }
-
-            limited.Write(buffer, 0, read);
-        }
-
+        CopyAtMost(stream, limited, MaxDescriptionBytes,
+            () => new MmuPackageException(source, $"{entry.Path} is larger than {MaxDescriptionBytes} bytes; a manifest may have at most that."));
         limited.Position = 0;
         return Manifest.ReadMmuDescription(limited, sourceName);
     }
 
     private static MmuPackageFile FindAssembly(string source, string assemblyName, IReadOnlyList<MmuPackageFile> files)
     {
-        var wanted = string.Join('/', assemblyName.Trim().Replace('\\', '/').Split('/', StringSplitOptions.RemoveEmptyEntries).Where(s => s != "."));
+        // The validator already refused unsafe names, so this only unifies separators.
+        var wanted = RelativeFilePath.Normalize(assemblyName);
         // Exact spelling first; then ignoring case, because manifests are mostly written on Windows.
         var exact = files.Where(f => f.RelativePath == wanted).ToList();
         var matches = exact.Count > 0 ? exact : files.Where(f => string.Equals(f.RelativePath, wanted, StringComparison.OrdinalIgnoreCase)).ToList();

@@ -164,6 +164,7 @@ public class ManifestValidatorTests
     [InlineData("C:\\MMUs\\ReachMMU.dll", "absolute")]
     [InlineData("../ReachMMU.dll", "outside")]
     [InlineData("bin\\..\\..\\ReachMMU.dll", "outside")]
+    [InlineData("ReachMMU.dll:stream", "':'")]
     public void AssemblyName_outside_the_package_is_an_error(string assemblyName, string reason)
     {
         var d = Valid();
