@@ -155,10 +155,17 @@ public sealed class MmuPackage
             throw new MmuPackageException(SourcePath, $"the destination '{destination}' exists and is not an empty folder; nothing was extracted.");
         }
 
+        var sourcePrefix = SourcePath.EndsWith(Path.DirectorySeparatorChar) ? SourcePath : SourcePath + Path.DirectorySeparatorChar;
+        if (!IsZip && (destination + Path.DirectorySeparatorChar).StartsWith(sourcePrefix, StringComparison.Ordinal))
+        {
+            // The copy would become part of the package and make it hold two description.json files.
+            throw new MmuPackageException(SourcePath, $"the destination '{destination}' lies inside the package folder; nothing was copied.");
+        }
+
         var created = !Directory.Exists(destination);
-        Directory.CreateDirectory(destination);
         try
         {
+            Directory.CreateDirectory(destination);
             if (IsZip)
             {
                 using var archive = ZipFile.OpenRead(SourcePath);

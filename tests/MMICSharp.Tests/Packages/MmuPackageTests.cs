@@ -160,6 +160,30 @@ public sealed class MmuPackageTests : IDisposable
     }
 
     [Fact]
+    public void A_folder_package_cannot_be_copied_into_itself()
+    {
+        var source = scratch.Tree("self", [("description.json", Json(Description())), ("ReachMMU.dll", Dll("ReachMMU"))]);
+
+        var e = Assert.Throws<MmuPackageException>(() => MmuPackage.Open(source).ExtractTo(Path.Combine(source, "copy")));
+
+        Assert.Contains("inside the package folder", e.Message);
+        Assert.False(Directory.Exists(Path.Combine(source, "copy")));
+    }
+
+    [Fact]
+    public void Extracting_where_a_file_blocks_the_folder_is_a_package_error()
+    {
+        var zip = scratch.Zip("a.zip", FlatEntries());
+        var blocker = Path.Combine(scratch.Folder, "blocker");
+        File.WriteAllText(blocker, "x");
+
+        var e = Assert.Throws<MmuPackageException>(() => MmuPackage.Open(zip).ExtractTo(Path.Combine(blocker, "out")));
+
+        Assert.Contains("failed", e.Message);
+        Assert.Equal("x", File.ReadAllText(blocker));
+    }
+
+    [Fact]
     public void The_ID_is_trimmed_and_the_warning_kept()
     {
         var description = Description();
