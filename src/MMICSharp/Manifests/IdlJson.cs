@@ -54,8 +54,7 @@ internal static partial class IdlJson
 
             if (requireObject && reader.TokenType != JsonToken.StartObject)
             {
-                throw new ManifestException(sourceName, Line(reader.LineNumber), Line(reader.LinePosition), string.Empty,
-                    $"the root must be a JSON object {{ ... }} but found {StrictPrimitiveConverter.DescribeToken(reader)}.");
+                throw new IdlValueException(reader, $"the root must be a JSON object {{ ... }} but found {StrictPrimitiveConverter.DescribeToken(reader)}.");
             }
 
             return JsonSerializer.Create(Settings).Deserialize(reader, type);
@@ -76,8 +75,7 @@ internal static partial class IdlJson
         }
         catch (DecoderFallbackException e)
         {
-            throw new ManifestException(sourceName, Line(reader.LineNumber), Line(reader.LinePosition), null,
-                "the file is not valid UTF-8 text; save it as UTF-8.", e);
+            throw At(sourceName, reader.LineNumber, reader.LinePosition, null, "the file is not valid UTF-8 text; save it as UTF-8.", e);
         }
     }
 
@@ -125,8 +123,6 @@ internal static partial class IdlJson
 
         return false;
     }
-
-    private static int? Line(int? value) => value is > 0 ? value : null;
 
     /// <summary>
     /// Newtonsoft counts the characters consumed on the line, so an error at the first character reports 0;
