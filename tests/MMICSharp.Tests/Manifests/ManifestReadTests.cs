@@ -108,12 +108,15 @@ public class ManifestReadTests
     }
 
     [Fact]
-    public void Missing_required_fields_read_as_empty_so_validation_can_report_them_all()
+    public void Missing_required_fields_read_as_unset_so_validation_can_report_them_all()
     {
         var d = Manifest.ParseMmuDescription("{ \"Name\": \"X\" }");
 
-        Assert.Equal(string.Empty, d.ID);
-        Assert.Equal(string.Empty, d.MotionType);
+        Assert.Null(d.ID);
+        Assert.Null(d.MotionType);
+        var result = Manifest.Validate(d);
+        Assert.Contains(result.Diagnostics, diagnostic => diagnostic.Field == "ID");
+        Assert.Contains(result.Diagnostics, diagnostic => diagnostic.Field == "MotionType");
     }
 
     [Fact]
