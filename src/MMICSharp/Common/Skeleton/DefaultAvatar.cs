@@ -114,15 +114,20 @@ public static class DefaultAvatar
             Set(side + "Shoulder", 0, (ShoulderHeightRatio * h) - t1t2Height, sign * ShoulderHalfWidthRatio * h);
             Set(side + "Elbow", 0, UpperArmRatio * h, 0);
             Set(side + "Wrist", 0, ForearmRatio * h, 0);
+
+            // The two wrist frames are not mirror images across the body's midplane: local +Z points backward in the
+            // left hand and forward in the right one, so the across-the-hand offsets change sign to keep the thumb
+            // and index finger in front on both hands.
+            var forward = sign;
             foreach (var (finger, palm, across, p1, p2, p3) in Fingers)
             {
-                Set(side + finger + "Proximal", 0, palm * h, across * h);
+                Set(side + finger + "Proximal", 0, palm * h, forward * across * h);
                 Set(side + finger + "Meta", 0, p1 * h, 0);
                 Set(side + finger + "Distal", 0, p2 * h, 0);
                 Set(side + finger + "Tip", 0, p3 * h, 0);
             }
 
-            Set(side + "ThumbMid", 0, 0.0114 * h, 0.0114 * h);
+            Set(side + "ThumbMid", 0, 0.0114 * h, forward * 0.0114 * h);
             Set(side + "ThumbMeta", 0, 0.020 * h, 0);
             Set(side + "ThumbCarpal", 0, 0.017 * h, 0);
             Set(side + "ThumbTip", 0, 0.015 * h, 0);
@@ -130,9 +135,10 @@ public static class DefaultAvatar
             Set(side + "Hip", 0, 0, sign * HipHalfWidthRatio * h);
             Set(side + "Knee", 0, ThighRatio * h, 0);
             Set(side + "Ankle", 0, ShankRatio * h, 0);
-            Set(side + "Ball", 0, AnkleToBallLength(byId, side, h), 0);
             Set(side + "BallTip", 0, ToeRatio * h, 0);
         }
+
+        PutBallsOnTheGround(avatarId, joints);
 
         var description = new MAvatarDescription(avatarId, new MAvatarPosture(avatarId, joints))
         {
@@ -141,17 +147,18 @@ public static class DefaultAvatar
         return description;
     }
 
-    /// <summary>Length of the ankle-to-ball offset that puts the ball exactly on the ground: the ankle sits at
-    /// (hip − thigh − shank) height, and the foot points down and forward at the angle the zero posture's ankle
-    /// rotation gives it.</summary>
-    private static double AnkleToBallLength(Dictionary<string, MJoint> byId, string side, double h)
+    /// <summary>Sets the ankle-to-ball offsets so that the balls of the feet touch y = 0 exactly in the zero posture: the
+    /// foot points down and forward at the angle of the ankle's offset rotation, and the drop is measured with the same
+    /// forward kinematics the skeleton uses (MOSIM's rounded rotation constants make it differ slightly from the segment sum).</summary>
+    private static void PutBallsOnTheGround(string avatarId, List<MJoint> joints)
     {
-        var ankleGlobal = byId[ISDescription.PelvisId].Rotation!
-            .Multiply(byId[side + "Hip"].Rotation!)
-            .Multiply(byId[side + "Knee"].Rotation!)
-            .Multiply(byId[side + "Ankle"].Rotation!);
-        var drop = -ankleGlobal.Multiply(new MVector3(0, 1, 0)).Y;
-        var ankleHeight = (HipHeightRatio - ThighRatio - ShankRatio) * h;
-        return ankleHeight / drop;
+        var probe = new IntermediateSkeleton();
+        probe.InitializeAnthropometry(new MAvatarDescription(avatarId, new MAvatarPosture(avatarId, joints)));
+        foreach (var (ankle, ball) in new[] { (MJointType.LeftAnkle, "LeftBall"), (MJointType.RightAnkle, "RightBall") })
+        {
+            var ankleHeight = probe.GetGlobalJointPosition(avatarId, ankle).Y;
+            var drop = -probe.GetGlobalJointRotation(avatarId, ankle).Multiply(new MVector3(0, 1, 0)).Y;
+            joints.First(j => j.ID == ball).Position = new MVector3(0, ankleHeight / drop, 0);
+        }
     }
 }
