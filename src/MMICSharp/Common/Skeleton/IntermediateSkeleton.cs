@@ -421,6 +421,27 @@ public class IntermediateSkeleton : MSkeletonAccess.Iface
         }
     }
 
+    /// <summary>Sets the local rotation q and translation t of every joint at once, in zero-posture order (used by
+    /// blending, where joint types need not be unique).</summary>
+    internal void SetLocalJointStates(string avatarID, IReadOnlyList<(MQuaternion Rotation, MVector3 Translation)> states)
+    {
+        lock (_sync)
+        {
+            var avatar = Avatar(avatarID);
+            if (states.Count != avatar.DescriptionOrder.Count)
+            {
+                throw new ArgumentException($"Avatar '{avatarID}' has {avatar.DescriptionOrder.Count} joints, got {states.Count} states.", nameof(states));
+            }
+
+            for (var i = 0; i < states.Count; i++)
+            {
+                avatar.DescriptionOrder[i].SetLocal(states[i].Rotation, states[i].Translation);
+            }
+
+            avatar.Root.UpdateGlobal();
+        }
+    }
+
     /// <summary>Whether an avatar with this ID has been initialised.</summary>
     /// <param name="avatarID">The avatar ID.</param>
     /// <returns>True when <see cref="InitializeAnthropometry"/> was called for it.</returns>
