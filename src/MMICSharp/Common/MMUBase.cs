@@ -42,7 +42,7 @@ public class MMUBase : IMotionModelUnitDev
 
     /// <inheritdoc/>
     /// <remarks>
-    /// The adapter injects a fresh IntermediateSkeleton before <see cref="Initialize"/>. When the MMU
+    /// The adapter injects a fresh <see cref="IntermediateSkeleton"/> before <see cref="Initialize"/>. When the MMU
     /// runs in-process without an adapter and none was set, <see cref="Initialize"/> creates one for the avatar.
     /// </remarks>
     public MSkeletonAccess.Iface SkeletonAccess { get; set; } = null!;
@@ -56,7 +56,7 @@ public class MMUBase : IMotionModelUnitDev
 
     /// <summary>
     /// Prepares the MMU for an avatar: stores <paramref name="avatarDescription"/> in <see cref="AvatarDescription"/>
-    /// and, if no skeleton access was injected, creates an IntermediateSkeleton for it.
+    /// and, if no skeleton access was injected, creates an <see cref="IntermediateSkeleton"/> for it.
     /// </summary>
     /// <param name="avatarDescription">The avatar's skeleton (zero posture) and properties.</param>
     /// <param name="properties">Initialisation parameters (strings); may be empty.</param>
@@ -71,7 +71,9 @@ public class MMUBase : IMotionModelUnitDev
         AvatarDescription = avatarDescription;
         if (SkeletonAccess == null)
         {
-            // TMPSTUB
+            var skeleton = new IntermediateSkeleton();
+            skeleton.InitializeAnthropometry(avatarDescription);
+            SkeletonAccess = skeleton;
         }
 
         return new MBoolResponse(true);

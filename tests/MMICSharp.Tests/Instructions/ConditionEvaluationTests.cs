@@ -105,7 +105,7 @@ public class ConditionEvaluationTests
         for (var step = 0; step <= 30; step++)
         {
             var time = step * 0.1;
-            var key = raised.Keys.FirstOrDefault(k => Math.Abs(k - time) < 1e-9, double.NaN);
+            var key = raised.Keys.FirstOrDefault(k => System.Math.Abs(k - time) < 1e-9, double.NaN);
             if (!double.IsNaN(key))
             {
                 log.RecordAll(raised[key], time);

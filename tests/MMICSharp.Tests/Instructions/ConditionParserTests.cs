@@ -249,7 +249,7 @@ public class ConditionParserTests
             var ids = new[] { "a", "WalkMMU-1", "x.y.z", Guid.NewGuid().ToString() };
             var types = new[] { "end", "start", "PositioningFinished", "cycleEnd" };
             var term = Condition.On(ids[random.Next(ids.Length)], types[random.Next(types.Length)]);
-            return random.Next(2) == 0 ? term : term.After(Math.Round(random.NextDouble() * 10, random.Next(0, 6)));
+            return random.Next(2) == 0 ? term : term.After(System.Math.Round(random.NextDouble() * 10, random.Next(0, 6)));
         }
 
         var count = random.Next(2, 4);

@@ -1,0 +1,103 @@
+using MMICSharp.Common;
+using MMIStandard;
+
+namespace MMICSharp.Tests.Common;
+
+public class MMUBaseTests
+{
+    private static MSimulationState State()
+    {
+        var posture = new MAvatarPostureValues("avatar", Enumerable.Range(0, 258).Select(i => i * 0.5).ToList());
+        return new MSimulationState(posture, posture)
+        {
+            Events = new List<MSimulationEvent> { new("reach", mmiConstants.MSimulationEvent_Start, "i1") },
+            Constraints = new List<MConstraint> { new("c1") },
+            SceneManipulations = new List<MSceneManipulation>(),
+        };
+    }
+
+    [Fact]
+    public void Default_DoStep_returns_the_input_posture_and_what_was_accumulated()
+    {
+        var mmu = new MMUBase();
+        var state = State();
+
+        var result = mmu.DoStep(1 / 30.0, state);
+
+        Assert.Same(state.Current, result.Posture);
+        Assert.Same(state.Events, result.Events);
+        Assert.Same(state.Constraints, result.Constraints);
+    }
+
+    [Fact]
+    public void Default_DoStep_without_state_does_not_throw()
+    {
+        var result = new MMUBase().DoStep(0.1, null!);
+        Assert.NotNull(result.Posture);
+        Assert.Empty(result.Events!);
+    }
+
+    [Fact]
+    public void Default_ExecuteFunction_returns_an_empty_map()
+    {
+        Assert.Empty(new MMUBase().ExecuteFunction("Setup", new Dictionary<string, string>()));
+    }
+
+    [Fact]
+    public void Initialize_without_description_fails_with_a_reason()
+    {
+        var response = new MMUBase().Initialize(null!, new Dictionary<string, string>());
+        Assert.False(response.Successful);
+        Assert.Contains(response.LogData!, line => line.Contains("avatar description", StringComparison.Ordinal));
+    }
+
+    [Fact]
+    public void Initialize_creates_a_skeleton_when_none_was_injected()
+    {
+        var mmu = new MMUBase();
+        var description = IntermediateSkeleton.GenerateFromDescriptionFile("avatar");
+
+        Assert.True(mmu.Initialize(description, new Dictionary<string, string>()).Successful);
+
+        Assert.IsType<IntermediateSkeleton>(mmu.SkeletonAccess);
+        Assert.Equal(258, mmu.SkeletonAccess.GetCurrentPostureValues("avatar").PostureData.Count);
+    }
+
+    [Fact]
+    public void Initialize_keeps_an_injected_skeleton()
+    {
+        var injected = new IntermediateSkeleton();
+        var mmu = new MMUBase { SkeletonAccess = injected };
+        mmu.Initialize(IntermediateSkeleton.GenerateFromDescriptionFile("avatar"), new Dictionary<string, string>());
+        Assert.Same(injected, mmu.SkeletonAccess);
+    }
+
+    [Fact]
+    public void Other_defaults_succeed()
+    {
+        var mmu = new MMUBase();
+        var instruction = new MInstruction("i1", "nod", "Pose/Nod");
+        Assert.True(mmu.AssignInstruction(instruction, State()).Successful);
+        Assert.True(mmu.CheckPrerequisites(instruction).Successful);
+        Assert.True(mmu.Abort().Successful);
+        Assert.True(mmu.Dispose(new Dictionary<string, string>()).Successful);
+        Assert.Empty(mmu.CreateCheckpoint());
+        Assert.True(mmu.RestoreCheckpoint(new byte[] { 1, 2 }).Successful);
+        Assert.Empty(mmu.GetBoundaryConstraints(instruction));
+        Assert.Empty(mmu.GetBoundaryConstraints(instruction, State()));
+    }
+
+    [Fact]
+    public void Services_without_a_register_fail_with_a_clear_message()
+    {
+        var error = Assert.Throws<InvalidOperationException>(() => new MMUBase().ServiceAccess.IKService);
+        Assert.Contains("No MMI register", error.Message, StringComparison.Ordinal);
+        Assert.Contains("ikService", error.Message, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void The_default_scene_is_an_empty_in_process_scene()
+    {
+        Assert.Empty(new MMUBase().SceneAccess.GetSceneObjects());
+    }
+}
