@@ -172,20 +172,25 @@ public static class MQuaternionExtensions
         var n = Normalized(q);
         double x = n.X, y = n.Y, z = n.Z, w = n.W;
 
-        // Entries of the rotation matrix M = Ry·Rx·Rz that isolate each angle.
+        // Entries of the rotation matrix M = Ry·Rx·Rz that isolate each angle: m12 = −sin(pitch),
+        // (m02, m22) = cos(pitch)·(sin(yaw), cos(yaw)), (m10, m11) = cos(pitch)·(sin(roll), cos(roll)).
         var m12 = 2 * ((y * z) - (w * x));
-        var sinPitch = System.Math.Clamp(-m12, -1.0, 1.0);
-        double pitch, yaw, roll;
-        if (System.Math.Abs(sinPitch) > 0.9999999)
+        var m02 = 2 * ((x * z) + (w * y));
+        var m22 = 1 - (2 * ((x * x) + (y * y)));
+        var cosPitch = System.Math.Sqrt((m02 * m02) + (m22 * m22));
+
+        // atan2 keeps full precision near ±90° where asin(−m12) would lose half of the digits.
+        var pitch = System.Math.Atan2(-m12, cosPitch);
+        double yaw, roll;
+        if (cosPitch < 1e-9)
         {
-            pitch = System.Math.Sign(sinPitch) * (System.Math.PI / 2);
+            // Gimbal lock: yaw and roll turn about the same axis, so the whole turn is reported as yaw.
             roll = 0;
             yaw = System.Math.Atan2(-2 * ((x * z) - (w * y)), 1 - (2 * ((y * y) + (z * z))));
         }
         else
         {
-            pitch = System.Math.Asin(sinPitch);
-            yaw = System.Math.Atan2(2 * ((x * z) + (w * y)), 1 - (2 * ((x * x) + (y * y))));
+            yaw = System.Math.Atan2(m02, m22);
             roll = System.Math.Atan2(2 * ((x * y) + (w * z)), 1 - (2 * ((x * x) + (z * z))));
         }
 

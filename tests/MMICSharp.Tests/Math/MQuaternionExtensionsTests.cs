@@ -166,6 +166,16 @@ public class MQuaternionExtensionsTests
         MathAssert.SameRotation(q, MQuaternionExtensions.FromEuler(euler), 1e-6);
     }
 
+    [Theory]
+    [InlineData(89.99, 40, 25)]
+    [InlineData(-89.999, 10, 70)]
+    [InlineData(270.001, 200, 5)]
+    public void ToEuler_stays_exact_close_to_gimbal_lock(double x, double y, double z)
+    {
+        var q = MQuaternionExtensions.FromEuler(new MVector3(x, y, z));
+        MathAssert.SameRotation(q, MQuaternionExtensions.FromEuler(MQuaternionExtensions.ToEuler(q)), 1e-9);
+    }
+
     [Fact]
     public void ToEuler_round_trips_random_rotations()
     {
