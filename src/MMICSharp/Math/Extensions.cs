@@ -4,8 +4,8 @@ namespace MMIStandard;
 /// reference types, so MMUs clone before they change a value they do not own.</summary>
 /// <remarks>Deviation from MOSIM: the clones are complete. MOSIM's <c>Clone(MJoint)</c> drops the Channels and
 /// <c>Clone(MSceneObject)</c> drops PhysicsProperties, Attachments and Constraints, which silently loses data.
-/// Here nested structs and lists that carry geometry are copied; PhysicsProperties, Attachments and Constraints
-/// are copied as new lists of the same elements.</remarks>
+/// Here nested structs and lists that carry geometry are copied; PhysicsProperties is shared, and Attachments and
+/// Constraints become new lists of the same elements.</remarks>
 public static class Extensions
 {
     /// <summary>Deep copy of a transform (ID, position, rotation, parent).</summary>
