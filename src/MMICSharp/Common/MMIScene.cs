@@ -162,7 +162,7 @@ public class MMIScene : MSceneAccess.Iface
     public virtual List<MSceneObject> GetSceneObjectsInRange(MVector3 position, double range)
     {
         ArgumentNullException.ThrowIfNull(position);
-        return GetSceneObjects().Where(o => o.Transform?.Position != null && Distance(o.Transform.Position, position) <= range).ToList();
+        return GetSceneObjects().Where(o => o.Transform?.Position != null && MVector3Extensions.Distance(o.Transform.Position, position) <= range).ToList();
     }
 
     /// <inheritdoc/>
@@ -243,7 +243,7 @@ public class MMIScene : MSceneAccess.Iface
         return GetAvatars().Where(a =>
         {
             var data = a.PostureValues?.PostureData;
-            return data != null && data.Count >= 3 && Distance(new MVector3(data[0], data[1], data[2]), position) <= distance;
+            return data != null && data.Count >= 3 && MVector3Extensions.Distance(new MVector3(data[0], data[1], data[2]), position) <= distance;
         }).ToList();
     }
 
@@ -391,12 +391,6 @@ public class MMIScene : MSceneAccess.Iface
         }
 
         return result;
-    }
-
-    private static double Distance(MVector3 a, MVector3 b)
-    {
-        double dx = a.X - b.X, dy = a.Y - b.Y, dz = a.Z - b.Z;
-        return Math.Sqrt((dx * dx) + (dy * dy) + (dz * dz));
     }
 
     private void ClearLocked()

@@ -139,12 +139,6 @@ public class WireVectorTests
         return token;
     }
 
-    private static async Task<byte[]> EncodeCompact(TBase value)
-    {
-        using var transport = new TMemoryBufferTransport(new TConfiguration());
-        using var protocol = new TCompactProtocol(transport);
-        await value.WriteAsync(protocol, CancellationToken.None);
-        await transport.FlushAsync(CancellationToken.None);
-        return transport.GetBuffer();
-    }
+    // The SDK's own encoder, so the test checks the bytes MMICSharp actually produces.
+    private static Task<byte[]> EncodeCompact(TBase value) => Task.FromResult(ThriftSerialization.ToBytes(value));
 }
