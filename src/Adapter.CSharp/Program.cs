@@ -1,1 +1,3 @@
-return 0;
+using MMIAdapterCSharp.Hosting;
+
+return await AdapterCommandLine.RunAsync(args).ConfigureAwait(false);

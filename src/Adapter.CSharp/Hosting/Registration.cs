@@ -1,0 +1,157 @@
+using MMICSharp.Common.Communication;
+using Microsoft.Extensions.Logging;
+using MMIStandard;
+
+namespace MMIAdapterCSharp.Hosting;
+
+/// <summary>
+/// Keeps the adapter registered with the MMI register: registers on start, retries with backoff while the register is
+/// down, checks every few seconds on one persistent connection that the register still lists the adapter (a restarted
+/// register has forgotten it) and registers again, and unregisters on shutdown.
+/// </summary>
+internal sealed class Registration : IAsyncDisposable
+{
+    private static readonly TimeSpan MaxBackoff = TimeSpan.FromSeconds(10);
+    private static readonly TimeSpan CallTimeout = TimeSpan.FromSeconds(5);
+    private readonly MIPAddress _register;
+    private readonly MAdapterDescription _description;
+    private readonly TimeSpan _checkInterval;
+    private readonly ILogger _logger;
+    private readonly CancellationTokenSource _stop = new();
+    private MMIRegisterService.Client? _client;
+    private Task? _loop;
+    private volatile bool _registered;
+
+    public Registration(MIPAddress register, MAdapterDescription description, TimeSpan checkInterval, ILogger logger)
+    {
+        _register = register;
+        _description = description;
+        _checkInterval = checkInterval;
+        _logger = logger;
+    }
+
+    /// <summary>Whether the register currently lists this adapter (as of the last check).</summary>
+    public bool IsRegistered => _registered;
+
+    /// <summary>Number of successful RegisterAdapter calls (more than one after a register restart).</summary>
+    public int Registrations { get; private set; }
+
+    public void Start() => _loop = Task.Run(RunAsync);
+
+    private async Task RunAsync()
+    {
+        var backoff = TimeSpan.FromMilliseconds(250);
+        var failures = 0;
+        while (!_stop.IsCancellationRequested)
+        {
+            try
+            {
+                var client = await ConnectAsync().ConfigureAwait(false);
+                using var timeout = Deadline();
+                if (!_registered || !await IsListedAsync(client, timeout.Token).ConfigureAwait(false))
+                {
+                    var response = await client.RegisterAdapter(_description, timeout.Token).ConfigureAwait(false);
+                    if (!response.Successful)
+                    {
+                        throw new InvalidOperationException("the register refused: " + string.Join(" ", response.LogData ?? []));
+                    }
+
+                    Registrations++;
+                    _logger.LogInformation(Registrations == 1 ? "Registered as {Id} with the register at {Register}." : "Registered again as {Id} with the register at {Register} (it had restarted).",
+                        _description.ID, $"{_register.Address}:{_register.Port}");
+                    _registered = true;
+                }
+
+                failures = 0;
+                backoff = TimeSpan.FromMilliseconds(250);
+                await Task.Delay(_checkInterval, _stop.Token).ConfigureAwait(false);
+            }
+            catch (OperationCanceledException) when (_stop.IsCancellationRequested)
+            {
+                break;
+            }
+            catch (Exception e)
+            {
+                Disconnect();
+                _registered = false;
+                failures++;
+                if (failures == 1 || failures % 20 == 0)
+                {
+                    _logger.LogWarning("The register at {Register} cannot be reached ({Message}); retrying every {Delay} s at most.",
+                        $"{_register.Address}:{_register.Port}", e.Message, MaxBackoff.TotalSeconds);
+                }
+
+                try
+                {
+                    await Task.Delay(backoff, _stop.Token).ConfigureAwait(false);
+                }
+                catch (OperationCanceledException)
+                {
+                    break;
+                }
+
+                backoff = TimeSpan.FromTicks(Math.Min(backoff.Ticks * 2, MaxBackoff.Ticks));
+            }
+        }
+    }
+
+    private async Task<bool> IsListedAsync(MMIRegisterService.Client client, CancellationToken token)
+    {
+        var adapters = await client.GetRegisteredAdapters(string.Empty, token).ConfigureAwait(false);
+        return adapters?.Any(a => a.ID == _description.ID) == true;
+    }
+
+    private async Task<MMIRegisterService.Client> ConnectAsync()
+    {
+        if (_client != null)
+        {
+            return _client;
+        }
+
+        var protocol = await ThriftConnection.OpenAsync(_register, CallTimeout, _stop.Token).ConfigureAwait(false);
+        _client = new MMIRegisterService.Client(protocol);
+        return _client;
+    }
+
+    private CancellationTokenSource Deadline()
+    {
+        var source = CancellationTokenSource.CreateLinkedTokenSource(_stop.Token);
+        source.CancelAfter(CallTimeout);
+        return source;
+    }
+
+    private void Disconnect()
+    {
+        _client?.Dispose();
+        _client = null;
+    }
+
+    /// <summary>Stops checking and unregisters (best effort: a register that is gone has nothing to forget).</summary>
+    public async ValueTask DisposeAsync()
+    {
+        _stop.Cancel();
+        if (_loop != null)
+        {
+            await _loop.ConfigureAwait(false);
+        }
+
+        if (_registered)
+        {
+            try
+            {
+                using var timeout = new CancellationTokenSource(CallTimeout);
+                var protocol = await ThriftConnection.OpenAsync(_register, CallTimeout, timeout.Token).ConfigureAwait(false);
+                using var client = new MMIRegisterService.Client(protocol);
+                await client.UnregisterAdapter(_description, timeout.Token).ConfigureAwait(false);
+                _logger.LogInformation("Unregistered {Id} from the register.", _description.ID);
+            }
+            catch (Exception e)
+            {
+                _logger.LogWarning("Unregistering from the register failed: {Message}", e.Message);
+            }
+        }
+
+        Disconnect();
+        _stop.Dispose();
+    }
+}

@@ -1,0 +1,272 @@
+using System.Net;
+using System.Net.Sockets;
+using Microsoft.Extensions.Logging;
+using Microsoft.Extensions.Logging.Abstractions;
+using Thrift;
+using Thrift.Processor;
+using Thrift.Protocol;
+using Thrift.Protocol.Entities;
+using Thrift.Transport;
+using Thrift.Transport.Client;
+
+namespace MMICSharp.Common.Communication;
+
+/// <summary>Settings of a <see cref="ThriftServer"/>.</summary>
+public sealed record ThriftServerOptions
+{
+    /// <summary>Interface to listen on. Defaults to <see cref="IPAddress.Loopback"/> (127.0.0.1), never all interfaces unless asked.</summary>
+    public IPAddress Address { get; init; } = IPAddress.Loopback;
+
+    /// <summary>TCP port; 0 lets the system choose a free one (read it from <see cref="ThriftServer.LocalEndpoint"/>). Defaults to 0.</summary>
+    public int Port { get; init; }
+
+    /// <summary>Size of the read and write buffer of each connection in bytes. Defaults to <see cref="ThriftConnection.BufferSize"/> (64 KiB), so one full-body DoStep is one socket write.</summary>
+    public int BufferSize { get; init; } = ThriftConnection.BufferSize;
+
+    /// <summary>Largest message accepted, in bytes. Defaults to 64 MiB (see <see cref="ThriftConnection.CreateConfiguration"/>).</summary>
+    public int MaxMessageSize { get; init; } = 64 * 1024 * 1024;
+
+    /// <summary>Most connections served at once; further ones are closed at once and logged. Defaults to 4096.</summary>
+    public int MaxConnections { get; init; } = 4096;
+}
+
+/// <summary>
+/// A Thrift server the way MOSIM peers expect it (unframed TCP, <see cref="TBufferedTransport"/>,
+/// <see cref="TCompactProtocol"/>), serving every connection on its own asynchronous loop, so any number of clients
+/// are served in parallel without a fixed pool.
+/// </summary>
+/// <remarks>
+/// A connection that sends bytes which are not a valid message is closed and logged; the server and every other
+/// connection go on. A handler may refuse a call with <see cref="MmiCallRefusedException"/>, which the client receives
+/// as a <see cref="TApplicationException"/> with that message.
+/// </remarks>
+public sealed class ThriftServer : IAsyncDisposable
+{
+    private readonly ITAsyncProcessor _processor;
+    private readonly ThriftServerOptions _options;
+    private readonly ILogger _logger;
+    private readonly CancellationTokenSource _stopping = new();
+    private readonly HashSet<TcpClient> _connections = [];
+    private readonly object _connectionsLock = new();
+    private TcpListener? _listener;
+    private Task? _acceptLoop;
+    private long _servedConnections;
+
+    /// <summary>Creates a server for <paramref name="processor"/>; call <see cref="Start"/> to listen.</summary>
+    /// <param name="processor">The generated <c>AsyncProcessor</c> of the service.</param>
+    /// <param name="options">Address, port and limits; defaults when null.</param>
+    /// <param name="logger">Receives connection failures; silent when null.</param>
+    public ThriftServer(ITAsyncProcessor processor, ThriftServerOptions? options = null, ILogger? logger = null)
+    {
+        _processor = processor ?? throw new ArgumentNullException(nameof(processor));
+        _options = options ?? new ThriftServerOptions();
+        _logger = logger ?? NullLogger.Instance;
+    }
+
+    /// <summary>The address and port the server listens on; valid after <see cref="Start"/>.</summary>
+    public IPEndPoint LocalEndpoint => (IPEndPoint)(_listener ?? throw new InvalidOperationException("The server has not been started.")).LocalEndpoint;
+
+    /// <summary>Number of connections open right now.</summary>
+    public int ActiveConnections
+    {
+        get
+        {
+            lock (_connectionsLock)
+            {
+                return _connections.Count;
+            }
+        }
+    }
+
+    /// <summary>Number of connections accepted since start.</summary>
+    public long ServedConnections => Interlocked.Read(ref _servedConnections);
+
+    /// <summary>Binds the port without accepting yet, so <see cref="LocalEndpoint"/> is known before the first call arrives.</summary>
+    /// <exception cref="SocketException">The address cannot be bound (e.g. the port is in use).</exception>
+    public void Bind()
+    {
+        if (_listener != null)
+        {
+            return;
+        }
+
+        var listener = new TcpListener(_options.Address, _options.Port);
+        listener.Server.SetSocketOption(SocketOptionLevel.Socket, SocketOptionName.ReuseAddress, true);
+        listener.Start(backlog: 512);
+        _listener = listener;
+    }
+
+    /// <summary>Binds the port (unless <see cref="Bind"/> did) and starts accepting connections.</summary>
+    /// <exception cref="SocketException">The address cannot be bound (e.g. the port is in use).</exception>
+    public void Start()
+    {
+        if (_acceptLoop != null)
+        {
+            throw new InvalidOperationException("The server is already started.");
+        }
+
+        Bind();
+        _acceptLoop = Task.Run(AcceptLoopAsync);
+    }
+
+    /// <summary>Stops accepting, closes every connection and waits for the loops to end.</summary>
+    public async Task StopAsync()
+    {
+        if (_stopping.IsCancellationRequested)
+        {
+            return;
+        }
+
+        _stopping.Cancel();
+        _listener?.Stop();
+        lock (_connectionsLock)
+        {
+            foreach (var connection in _connections)
+            {
+                connection.Close();
+            }
+        }
+
+        if (_acceptLoop != null)
+        {
+            await _acceptLoop.ConfigureAwait(false);
+        }
+    }
+
+    /// <inheritdoc/>
+    public async ValueTask DisposeAsync()
+    {
+        await StopAsync().ConfigureAwait(false);
+        _stopping.Dispose();
+    }
+
+    private async Task AcceptLoopAsync()
+    {
+        var listener = _listener!;
+        while (!_stopping.IsCancellationRequested)
+        {
+            TcpClient client;
+            try
+            {
+                client = await listener.AcceptTcpClientAsync(_stopping.Token).ConfigureAwait(false);
+            }
+            catch (Exception) when (_stopping.IsCancellationRequested)
+            {
+                break;
+            }
+            catch (SocketException e)
+            {
+                // A client that resets before accept completes must not end the loop.
+                _logger.LogDebug("Accept failed: {Message}", e.Message);
+                continue;
+            }
+
+            if (!TryTrack(client))
+            {
+                _logger.LogWarning("Refused a connection from {Remote}: {Max} connections are open already.", client.Client.RemoteEndPoint, _options.MaxConnections);
+                client.Close();
+                continue;
+            }
+
+            Interlocked.Increment(ref _servedConnections);
+            _ = Task.Run(() => ServeAsync(client));
+        }
+    }
+
+    private bool TryTrack(TcpClient client)
+    {
+        lock (_connectionsLock)
+        {
+            if (_connections.Count >= _options.MaxConnections)
+            {
+                return false;
+            }
+
+            _connections.Add(client);
+            return true;
+        }
+    }
+
+    private async Task ServeAsync(TcpClient client)
+    {
+        var remote = client.Client.RemoteEndPoint?.ToString() ?? "?";
+        var configuration = new TConfiguration { MaxMessageSize = _options.MaxMessageSize, RecursionLimit = 64 };
+        try
+        {
+            client.NoDelay = true;
+            using var socket = new TSocketTransport(client, configuration);
+            using var transport = new TBufferedTransport(socket, _options.BufferSize);
+            var input = new CallRecordingProtocol(new TCompactProtocol(transport));
+            var output = new TCompactProtocol(transport);
+            var token = _stopping.Token;
+            while (!token.IsCancellationRequested)
+            {
+                transport.ResetMessageSizeAndConsumedBytes();
+                if (!await transport.PeekAsync(token).ConfigureAwait(false))
+                {
+                    break;
+                }
+
+                try
+                {
+                    if (!await _processor.ProcessAsync(input, output, token).ConfigureAwait(false))
+                    {
+                        break;
+                    }
+                }
+                catch (MmiCallRefusedException refusal)
+                {
+                    await ReplyRefusalAsync(output, input.LastMessage, refusal.Message, token).ConfigureAwait(false);
+                }
+            }
+        }
+        catch (Exception) when (_stopping.IsCancellationRequested)
+        {
+        }
+        catch (Exception e) when (e is TTransportException or TProtocolException or IOException or SocketException or ObjectDisposedException)
+        {
+            _logger.LogInformation("Closed the connection from {Remote}: {Message}", remote, DescribeFailure(e));
+        }
+        catch (Exception e)
+        {
+            _logger.LogError(e, "Closed the connection from {Remote} after an unexpected failure.", remote);
+        }
+        finally
+        {
+            lock (_connectionsLock)
+            {
+                _connections.Remove(client);
+            }
+
+            client.Dispose();
+        }
+    }
+
+    private static string DescribeFailure(Exception e) => e switch
+    {
+        TTransportException { Type: TTransportException.ExceptionType.EndOfFile } => "the client closed it.",
+        TProtocolException p => $"it sent bytes that are not a valid Thrift compact message ({p.Message}).",
+        _ => e.Message,
+    };
+
+    private static async Task ReplyRefusalAsync(TProtocol output, TMessage call, string message, CancellationToken token)
+    {
+        var error = new TApplicationException(TApplicationException.ExceptionType.InternalError, message);
+        await output.WriteMessageBeginAsync(new TMessage(call.Name, TMessageType.Exception, call.SeqID), token).ConfigureAwait(false);
+        await error.WriteAsync(output, token).ConfigureAwait(false);
+        await output.WriteMessageEndAsync(token).ConfigureAwait(false);
+        await output.Transport.FlushAsync(token).ConfigureAwait(false);
+    }
+
+    /// <summary>Remembers the name and sequence id of the call being read, so a refusal can be answered to it.</summary>
+    private sealed class CallRecordingProtocol(TProtocol protocol) : TProtocolDecorator(protocol)
+    {
+        public TMessage LastMessage { get; private set; }
+
+        public override async ValueTask<TMessage> ReadMessageBeginAsync(CancellationToken cancellationToken)
+        {
+            LastMessage = await base.ReadMessageBeginAsync(cancellationToken).ConfigureAwait(false);
+            return LastMessage;
+        }
+    }
+}

@@ -1,0 +1,6 @@
+namespace MmiFixture.SharedLib;
+
+public static class LibraryVersion
+{
+    public static string Text => "two";
+}

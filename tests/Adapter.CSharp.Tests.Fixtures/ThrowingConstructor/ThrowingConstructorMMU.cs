@@ -1,0 +1,11 @@
+using MMICSharp.Common;
+
+namespace MmiFixture.ThrowingConstructor;
+
+public sealed class ThrowingConstructorMMU : MMUBase
+{
+    public ThrowingConstructorMMU()
+    {
+        throw new InvalidOperationException("fixture constructor always throws");
+    }
+}
