@@ -125,7 +125,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
             case CallStatus.Completed:
                 return FailedStep(simulationState, instance, Warn(instance, sessionID, "DoStep returned no result (or one without a posture); the input posture is passed on."));
             default:
-                return FailedStep(simulationState, instance, Explain("DoStep", instance, sessionID, outcome, _options.StepBudget));
+                return FailedStep(simulationState, instance, ExplainLines("DoStep", instance, sessionID, outcome, _options.StepBudget));
         }
     }
 
@@ -568,11 +568,11 @@ internal sealed class AdapterService : MMIAdapter.IAsync
         return message;
     }
 
-    private MSimulationResult FailedStep(MSimulationState state, MmuInstance? instance, string message)
+    private MSimulationResult FailedStep(MSimulationState state, MmuInstance? instance, params string[] message)
     {
         if (instance == null)
         {
-            _logger.LogWarning("DoStep refused: {Message}", message);
+            _logger.LogWarning("DoStep refused: {Message}", message[0]);
         }
 
         return new MSimulationResult
@@ -582,7 +582,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
             Events = [new MSimulationEvent { Name = "DoStep failed", Type = mmiConstants.MSimulationEvent_Exception, Reference = instance?.CurrentInstructionId ?? string.Empty }],
             SceneManipulations = [],
             DrawingCalls = [],
-            LogData = [message],
+            LogData = [.. message],
         };
     }
 

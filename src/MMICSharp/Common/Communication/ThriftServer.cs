@@ -207,6 +207,7 @@ public sealed class ThriftServer : IAsyncDisposable
                     break;
                 }
 
+                input.ForgetMessage();
                 try
                 {
                     if (!await _processor.ProcessAsync(input, output, token).ConfigureAwait(false))
@@ -216,7 +217,15 @@ public sealed class ThriftServer : IAsyncDisposable
                 }
                 catch (MmiCallRefusedException refusal)
                 {
-                    await ReplyRefusalAsync(output, input.LastMessage, refusal.Message, token).ConfigureAwait(false);
+                    await ReplyAsync(output, input.LastMessage!.Value, TApplicationException.ExceptionType.InternalError, refusal.Message, token).ConfigureAwait(false);
+                }
+                catch (TProtocolException invalid) when (input.LastMessage is { } call)
+                {
+                    // A well-framed call whose arguments break the IDL (e.g. a required field missing): tell the caller what was
+                    // wrong. The rest of the message is unread, so the stream cannot be trusted any more and the connection closes.
+                    await ReplyAsync(output, call, TApplicationException.ExceptionType.ProtocolError,
+                        $"The arguments of {call.Name} are not valid: {Explain(invalid)}", token).ConfigureAwait(false);
+                    throw;
                 }
             }
         }
@@ -242,16 +251,29 @@ public sealed class ThriftServer : IAsyncDisposable
         }
     }
 
+    private static string Explain(TProtocolException invalid)
+    {
+        var what = invalid.GetExceptionType() switch
+        {
+            TProtocolException.INVALID_DATA => "a required field is missing or a value is invalid",
+            TProtocolException.NEGATIVE_SIZE => "a length or count is negative",
+            TProtocolException.SIZE_LIMIT => "a length or count exceeds the message size limit",
+            TProtocolException.DEPTH_LIMIT => "structs are nested too deeply",
+            _ => "the data does not follow the IDL",
+        };
+        return string.IsNullOrEmpty(invalid.Message) || invalid.Message == invalid.GetType().FullName ? what + "." : $"{what} ({invalid.Message}).";
+    }
+
     private static string DescribeFailure(Exception e) => e switch
     {
         TTransportException { Type: TTransportException.ExceptionType.EndOfFile } => "the client closed it.",
-        TProtocolException p => $"it sent bytes that are not a valid Thrift compact message ({p.Message}).",
+        TProtocolException p => $"it sent bytes that are not a valid Thrift compact message: {Explain(p)}",
         _ => e.Message,
     };
 
-    private static async Task ReplyRefusalAsync(TProtocol output, TMessage call, string message, CancellationToken token)
+    private static async Task ReplyAsync(TProtocol output, TMessage call, TApplicationException.ExceptionType type, string message, CancellationToken token)
     {
-        var error = new TApplicationException(TApplicationException.ExceptionType.InternalError, message);
+        var error = new TApplicationException(type, message);
         await output.WriteMessageBeginAsync(new TMessage(call.Name, TMessageType.Exception, call.SeqID), token).ConfigureAwait(false);
         await error.WriteAsync(output, token).ConfigureAwait(false);
         await output.WriteMessageEndAsync(token).ConfigureAwait(false);
@@ -261,12 +283,16 @@ public sealed class ThriftServer : IAsyncDisposable
     /// <summary>Remembers the name and sequence id of the call being read, so a refusal can be answered to it.</summary>
     private sealed class CallRecordingProtocol(TProtocol protocol) : TProtocolDecorator(protocol)
     {
-        public TMessage LastMessage { get; private set; }
+        /// <summary>The call whose header was read in this round; null until then.</summary>
+        public TMessage? LastMessage { get; private set; }
+
+        public void ForgetMessage() => LastMessage = null;
 
         public override async ValueTask<TMessage> ReadMessageBeginAsync(CancellationToken cancellationToken)
         {
-            LastMessage = await base.ReadMessageBeginAsync(cancellationToken).ConfigureAwait(false);
-            return LastMessage;
+            var message = await base.ReadMessageBeginAsync(cancellationToken).ConfigureAwait(false);
+            LastMessage = message;
+            return message;
         }
     }
 }
