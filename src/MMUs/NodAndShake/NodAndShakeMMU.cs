@@ -207,8 +207,11 @@ public sealed class NodAndShakeMMU : MMUBase
             return Failure(error!);
         }
 
-        SkeletonAccess.SetChannelData(simulationState.Current);
-        var initial = SkeletonAccess.GetLocalJointRotation(AvatarDescription.AvatarID, NeckJoint);
+        // Under the description's avatar ID: a host may label postures differently (MOSIM's adapter uses "0" for
+        // session IDs it cannot split), and the skeleton knows the avatar only by the ID it was initialised with.
+        var avatarId = AvatarDescription.AvatarID;
+        SkeletonAccess.SetChannelData(new MAvatarPostureValues(avatarId, simulationState.Current.PostureData));
+        var initial = SkeletonAccess.GetLocalJointRotation(avatarId, NeckJoint);
         var nod = parameters.Response != InverseLogic;
         _run = new Run(instruction.ID ?? string.Empty, instruction.Name ?? string.Empty, nod, parameters.AngularVelocity, parameters.Shakes, initial);
         _run.Gesture = Plan(_run);
@@ -500,7 +503,7 @@ public sealed class NodAndShakeMMU : MMUBase
         var straight = new List<double>(simulationState.Current.PostureData);
         _neck.Write(straight, MQuaternion.Identity);
         var avatarId = AvatarDescription.AvatarID;
-        SkeletonAccess.SetChannelData(new MAvatarPostureValues(simulationState.Current.AvatarID, straight));
+        SkeletonAccess.SetChannelData(new MAvatarPostureValues(avatarId, straight));
         var geometry = new MGeometryConstraint(string.Empty)
         {
             ParentToConstraint = new MTransform(
@@ -558,10 +561,11 @@ public sealed class NodAndShakeMMU : MMUBase
         var id = description.AvatarID;
         var toNeck = MQuaternionExtensions.Inverse(probe.GetGlobalJointRotation(id, NeckJoint));
 
+        // Across the shoulders (else the hips) is the body's lateral axis; an avatar with neither gets Unity's -X.
         var left = new MVector3(-1, 0, 0);
+        var types = description.ZeroPosture.Joints.Select(j => j.Type).ToHashSet();
         foreach (var (l, r) in new[] { (MJointType.LeftShoulder, MJointType.RightShoulder), (MJointType.LeftHip, MJointType.RightHip) })
         {
-            var types = description.ZeroPosture.Joints.Select(j => j.Type).ToHashSet();
             if (types.Contains(l) && types.Contains(r))
             {
                 var across = probe.GetGlobalJointPosition(id, l).Subtract(probe.GetGlobalJointPosition(id, r));
