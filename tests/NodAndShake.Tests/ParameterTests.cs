@@ -128,6 +128,17 @@ public class ParameterTests
         Assert.Contains("C4C5Joint", string.Join(" ", response.LogData));
     }
 
+    [Fact]
+    public void A_failed_Initialize_leaves_the_MMU_uninitialised()
+    {
+        var kit = new Kit();
+        var avatar = DefaultAvatar.Create("no-neck");
+        avatar.ZeroPosture.Joints.Single(j => j.Type == MJointType.C4C5Joint).Type = MJointType.Undefined;
+        Assert.False(kit.Mmu.Initialize(avatar, []).Successful);
+        Assert.False(kit.Mmu.CheckPrerequisites(Kit.Instruction(("Response", "1"))).Successful);
+        Assert.Empty(kit.Mmu.GetBoundaryConstraints(Kit.Instruction()));
+    }
+
     [Theory]
     [InlineData("true", true)]
     [InlineData("True", true)]

@@ -109,6 +109,9 @@ public sealed class NodAndShakeMMU : MMUBase
     [MParameter(InverseLogicParameter, "bool", "Persistent: swaps nod and shake (the Bulgarian convention). Default false. Set in the Initialize properties or later with ExecuteFunction Setup/Consume; kept in checkpoints.", false)]
     public override MBoolResponse Initialize(MAvatarDescription avatarDescription, Dictionary<string, string> properties)
     {
+        // A failed Initialize must not leave the previous avatar's layout behind for the new description.
+        _neck = null;
+        _run = null;
         var response = base.Initialize(avatarDescription, properties);
         if (!response.Successful)
         {
@@ -130,7 +133,6 @@ public sealed class NodAndShakeMMU : MMUBase
         SkeletonAccess.InitializeAnthropometry(avatarDescription);
         (_lateralAxis, _verticalAxis) = NeckAxes(avatarDescription);
         _neck = neck;
-        _run = null;
         InverseLogic = inverse ?? InverseLogic;
         return new MBoolResponse(true);
     }
