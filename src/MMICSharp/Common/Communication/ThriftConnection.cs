@@ -32,26 +32,66 @@ public static class ThriftConnection
     /// <param name="connectTimeout">How long to wait for the connection; <see cref="DefaultConnectTimeout"/> when null.</param>
     /// <param name="cancellationToken">Cancels the attempt.</param>
     /// <exception cref="TTransportException">The server cannot be reached in time.</exception>
+    /// <remarks>Prefer <see cref="MMICSharp.Clients.ThriftClient{TClient}"/>, which adds call timeouts and reconnects.</remarks>
     public static async Task<TProtocol> OpenAsync(MIPAddress address, TimeSpan? connectTimeout = null, CancellationToken cancellationToken = default)
     {
         ArgumentNullException.ThrowIfNull(address);
-        var timeout = (int)(connectTimeout ?? DefaultConnectTimeout).TotalMilliseconds;
-        var socket = new TSocketTransport(address.Address, address.Port, connectClient: false, CreateConfiguration(), timeout);
-        var buffered = new TBufferedTransport(socket, BufferSize);
+        var timeout = connectTimeout ?? DefaultConnectTimeout;
         try
         {
-            using var deadline = CancellationTokenSource.CreateLinkedTokenSource(cancellationToken);
-            deadline.CancelAfter(timeout);
-            await buffered.OpenAsync(deadline.Token).ConfigureAwait(false);
+            var (_, transport) = await ConnectAsync(address.Address, address.Port, timeout, cancellationToken).ConfigureAwait(false);
+            return new TCompactProtocol(transport);
         }
-        catch (Exception exception) when (exception is not TTransportException)
+        catch (Exception exception) when (exception is not OperationCanceledException || !cancellationToken.IsCancellationRequested)
         {
-            buffered.Dispose();
+            var reason = exception is OperationCanceledException ? "timed out" : exception.Message;
             throw new TTransportException(TTransportException.ExceptionType.NotOpen,
-                $"Cannot connect to {address.Address}:{address.Port} within {timeout} ms: {exception.Message}");
+                $"Cannot connect to {address.Address}:{address.Port} within {timeout.TotalMilliseconds:0} ms: {reason}");
         }
+    }
 
-        return new TCompactProtocol(buffered);
+    /// <summary>
+    /// Opens a TCP connection with Nagle's algorithm off and wraps it in the buffered transport MOSIM peers expect.
+    /// </summary>
+    /// <remarks>
+    /// The socket is connected here rather than by <see cref="TSocketTransport.OpenAsync(CancellationToken)"/> so the
+    /// connect honours <paramref name="cancellationToken"/> and the timeout, and so NoDelay is certain: every call is a
+    /// small request awaited by its caller, and a delayed ACK would add tens of milliseconds to each round trip.
+    /// </remarks>
+    /// <exception cref="OperationCanceledException">The timeout elapsed or <paramref name="cancellationToken"/> was cancelled.</exception>
+    /// <exception cref="System.Net.Sockets.SocketException">The connection was refused or the host is unknown.</exception>
+    internal static async Task<(System.Net.Sockets.TcpClient Socket, TTransport Transport)> ConnectAsync(
+        string host, int port, TimeSpan timeout, CancellationToken cancellationToken)
+    {
+        ArgumentException.ThrowIfNullOrEmpty(host);
+        var tcp = new System.Net.Sockets.TcpClient { NoDelay = true };
+        try
+        {
+            using (var deadline = CancellationTokenSource.CreateLinkedTokenSource(cancellationToken))
+            {
+                if (timeout != Timeout.InfiniteTimeSpan)
+                {
+                    deadline.CancelAfter(timeout);
+                }
+
+                if (System.Net.IPAddress.TryParse(host, out var ip))
+                {
+                    await tcp.ConnectAsync(ip, port, deadline.Token).ConfigureAwait(false);
+                }
+                else
+                {
+                    await tcp.ConnectAsync(host, port, deadline.Token).ConfigureAwait(false);
+                }
+            }
+
+            var socket = new TSocketTransport(tcp, CreateConfiguration());
+            return (tcp, new TBufferedTransport(socket, BufferSize));
+        }
+        catch
+        {
+            tcp.Dispose();
+            throw;
+        }
     }
 
     /// <summary>Blocking form of <see cref="OpenAsync"/> for synchronous MMU code.</summary>
