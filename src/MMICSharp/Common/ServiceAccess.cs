@@ -1,5 +1,6 @@
-using MMICSharp.Common.Communication;
+using MMICSharp.Clients;
 using MMIStandard;
+using Thrift;
 using Thrift.Protocol;
 
 namespace MMICSharp.Common;
@@ -8,14 +9,19 @@ namespace MMICSharp.Common;
 /// Finds MMI services through the MMI register and connects to them on first use, one persistent connection per
 /// service, as MOSIM's adapters give it to their MMUs.
 /// </summary>
-/// <remarks>Not thread-safe per service: one MMU instance calls its services from one thread at a time.</remarks>
+/// <remarks>
+/// Each service is a <see cref="ThriftClient{TClient}"/> behind the service's synchronous interface: it connects at its
+/// first call, bounds every call by <see cref="ClientOptions"/>, reconnects after a failure, and serialises calls from
+/// several threads. A transport failure surfaces as <see cref="MmiConnectionException"/>; an error the service reports
+/// as <see cref="TApplicationException"/>.
+/// </remarks>
 public sealed class ServiceAccess : IServiceAccess, IDisposable
 {
     private readonly MIPAddress _registerAddress;
     private readonly string _sessionId;
     private readonly object _gate = new();
     private readonly Dictionary<string, object> _services = new(StringComparer.Ordinal);
-    private readonly List<IDisposable> _connections = new();
+    private readonly List<IDisposable> _clients = new();
     private List<MServiceDescription>? _registered;
     private bool _disposed;
 
@@ -28,8 +34,18 @@ public sealed class ServiceAccess : IServiceAccess, IDisposable
         _sessionId = sessionID ?? string.Empty;
     }
 
-    /// <summary>Time allowed for each connection attempt. Defaults to 5 seconds.</summary>
-    public TimeSpan ConnectTimeout { get; set; } = ThriftConnection.DefaultConnectTimeout;
+    /// <summary>
+    /// Timeouts and retry policy of the clients this instance creates; <see cref="ThriftClientOptions.Default"/> unless set.
+    /// Applies to the clients created after it is set (each service's client is created at its first use).
+    /// </summary>
+    public ThriftClientOptions ClientOptions { get; set; } = ThriftClientOptions.Default;
+
+    /// <summary>Time allowed for each connection attempt: <see cref="ThriftClientOptions.ConnectTimeout"/> of <see cref="ClientOptions"/> (default 5 seconds).</summary>
+    public TimeSpan ConnectTimeout
+    {
+        get => ClientOptions.ConnectTimeout;
+        set => ClientOptions = ClientOptions with { ConnectTimeout = value };
+    }
 
     /// <summary>Fetches the registered services from the register.</summary>
     /// <exception cref="InvalidOperationException">The register cannot be reached.</exception>
@@ -55,31 +71,31 @@ public sealed class ServiceAccess : IServiceAccess, IDisposable
 
     /// <inheritdoc/>
     public MInverseKinematicsService.Iface IKService =>
-        Service(ServiceNames.InverseKinematics, p => new MInverseKinematicsService.SyncFromAsync(Track(new MInverseKinematicsService.Client(p))));
+        Service(ServiceNames.InverseKinematics, a => new MInverseKinematicsService.SyncFromAsync(Connect<MInverseKinematicsService.IAsync, MInverseKinematicsService.Client>(a, p => new(p))));
 
     /// <inheritdoc/>
     public MPathPlanningService.Iface PathPlanningService =>
-        Service(ServiceNames.PathPlanning, p => new MPathPlanningService.SyncFromAsync(Track(new MPathPlanningService.Client(p))));
+        Service(ServiceNames.PathPlanning, a => new MPathPlanningService.SyncFromAsync(Connect<MPathPlanningService.IAsync, MPathPlanningService.Client>(a, p => new(p))));
 
     /// <inheritdoc/>
     public MRetargetingService.Iface RetargetingService =>
-        Service(ServiceNames.Retargeting, p => new MRetargetingService.SyncFromAsync(Track(new MRetargetingService.Client(p))));
+        Service(ServiceNames.Retargeting, a => new MRetargetingService.SyncFromAsync(Connect<MRetargetingService.IAsync, MRetargetingService.Client>(a, p => new(p))));
 
     /// <inheritdoc/>
     public MCollisionDetectionService.Iface CollisionDetectionService =>
-        Service(ServiceNames.CollisionDetection, p => new MCollisionDetectionService.SyncFromAsync(Track(new MCollisionDetectionService.Client(p))));
+        Service(ServiceNames.CollisionDetection, a => new MCollisionDetectionService.SyncFromAsync(Connect<MCollisionDetectionService.IAsync, MCollisionDetectionService.Client>(a, p => new(p))));
 
     /// <inheritdoc/>
     public MGraspPoseService.Iface GraspPoseService =>
-        Service(ServiceNames.GraspPose, p => new MGraspPoseService.SyncFromAsync(Track(new MGraspPoseService.Client(p))));
+        Service(ServiceNames.GraspPose, a => new MGraspPoseService.SyncFromAsync(Connect<MGraspPoseService.IAsync, MGraspPoseService.Client>(a, p => new(p))));
 
     /// <inheritdoc/>
     public MPostureBlendingService.Iface PostureBlendingService =>
-        Service(ServiceNames.PostureBlending, p => new MPostureBlendingService.SyncFromAsync(Track(new MPostureBlendingService.Client(p))));
+        Service(ServiceNames.PostureBlending, a => new MPostureBlendingService.SyncFromAsync(Connect<MPostureBlendingService.IAsync, MPostureBlendingService.Client>(a, p => new(p))));
 
     /// <inheritdoc/>
     public MWalkPointEstimationService.Iface WalkPointEstimationService =>
-        Service(ServiceNames.WalkPointEstimation, p => new MWalkPointEstimationService.SyncFromAsync(Track(new MWalkPointEstimationService.Client(p))));
+        Service(ServiceNames.WalkPointEstimation, a => new MWalkPointEstimationService.SyncFromAsync(Connect<MWalkPointEstimationService.IAsync, MWalkPointEstimationService.Client>(a, p => new(p))));
 
     /// <inheritdoc/>
     public MMIRegisterService.Iface RegisterService
@@ -91,8 +107,9 @@ public sealed class ServiceAccess : IServiceAccess, IDisposable
                 ObjectDisposedException.ThrowIf(_disposed, this);
                 if (!_services.TryGetValue("<register>", out var register))
                 {
-                    var protocol = ThriftConnection.Open(_registerAddress, ConnectTimeout);
-                    register = new MMIRegisterService.SyncFromAsync(Track(new MMIRegisterService.Client(protocol)));
+                    var client = new MMIRegisterServiceClient(_registerAddress, ClientOptions);
+                    _clients.Add(client);
+                    register = new MMIRegisterService.SyncFromAsync(client);
                     _services["<register>"] = register;
                 }
 
@@ -105,8 +122,8 @@ public sealed class ServiceAccess : IServiceAccess, IDisposable
     public Dictionary<string, string> Consume(MIPAddress address, Dictionary<string, string> parameters)
     {
         ArgumentNullException.ThrowIfNull(address);
-        using var client = new MMIServiceBase.Client(ThriftConnection.Open(address, ConnectTimeout));
-        return new MMIServiceBase.SyncFromAsync(client).Consume(parameters ?? new Dictionary<string, string>());
+        using var client = new ThriftServiceClient<MMIServiceBase.IAsync, MMIServiceBase.Client>(address, p => new(p), ClientOptions);
+        return new MMIServiceBase.SyncFromAsync(client.Service).Consume(parameters ?? new Dictionary<string, string>());
     }
 
     /// <summary>Closes every connection this instance opened.</summary>
@@ -120,17 +137,17 @@ public sealed class ServiceAccess : IServiceAccess, IDisposable
             }
 
             _disposed = true;
-            foreach (var connection in _connections)
+            foreach (var client in _clients)
             {
-                connection.Dispose();
+                client.Dispose();
             }
 
-            _connections.Clear();
+            _clients.Clear();
             _services.Clear();
         }
     }
 
-    private T Service<T>(string name, Func<TProtocol, T> connect)
+    private T Service<T>(string name, Func<MIPAddress, T> connect)
         where T : class
     {
         if (_registered == null)
@@ -154,16 +171,19 @@ public sealed class ServiceAccess : IServiceAccess, IDisposable
                     $"No service named '{name}' is registered at the MMI register {_registerAddress.Address}:{_registerAddress.Port} (registered: {known}).");
             }
 
-            var service = connect(ThriftConnection.Open(description.Addresses[0], ConnectTimeout));
+            var service = connect(description.Addresses[0]);
             _services[name] = service;
             return service;
         }
     }
 
-    private TClient Track<TClient>(TClient client)
-        where TClient : IDisposable
+    // Called under _gate.
+    private TService Connect<TService, TClient>(MIPAddress address, Func<TProtocol, TClient> create)
+        where TService : class
+        where TClient : TBaseClient, TService
     {
-        _connections.Add(client);
-        return client;
+        var client = new ThriftServiceClient<TService, TClient>(address, create, ClientOptions);
+        _clients.Add(client);
+        return client.Service;
     }
 }
