@@ -29,7 +29,7 @@ public class MmiConnectionException : Exception
     /// <summary>The IDL service the call was made on, e.g. <c>MMIAdapter</c>.</summary>
     public string Service { get; }
 
-    /// <summary>The IDL method that failed, e.g. <c>DoStep</c>.</summary>
+    /// <summary>The IDL method that failed, e.g. <c>DoStep</c>; <c>ConnectAsync</c> for an explicit <see cref="ThriftClient{TClient}.ConnectAsync"/>.</summary>
     public string Method { get; }
 
     /// <summary>Host name or IP address of the peer.</summary>

@@ -100,7 +100,7 @@ public abstract class ThriftClient<TClient> : IAsyncDisposable, IDisposable
         await EnterAsync(cancellationToken).ConfigureAwait(false);
         try
         {
-            await GetConnectionAsync("connect", cancellationToken).ConfigureAwait(false);
+            await GetConnectionAsync(nameof(ConnectAsync), cancellationToken).ConfigureAwait(false);
         }
         finally
         {

@@ -17,6 +17,10 @@ namespace MMICSharp.Common;
 /// </remarks>
 public sealed class ServiceAccess : IServiceAccess, IDisposable
 {
+    // The MMIServiceBase methods every service answers that only read; the services' own methods are left to their
+    // authors' semantics and never repeated.
+    private static readonly string[] ServiceBaseReads = { "GetStatus", "GetDescription" };
+
     private readonly MIPAddress _registerAddress;
     private readonly string _sessionId;
     private readonly object _gate = new();
@@ -182,7 +186,7 @@ public sealed class ServiceAccess : IServiceAccess, IDisposable
         where TService : class
         where TClient : TBaseClient, TService
     {
-        var client = new ThriftServiceClient<TService, TClient>(address, create, ClientOptions);
+        var client = new ThriftServiceClient<TService, TClient>(address, create, ClientOptions, ServiceBaseReads);
         _clients.Add(client);
         return client.Service;
     }

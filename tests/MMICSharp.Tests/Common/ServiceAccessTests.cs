@@ -1,3 +1,4 @@
+using MMICSharp.Clients;
 using MMICSharp.Common;
 using MMICSharp.Tests.TestSupport;
 using MMIStandard;
@@ -88,5 +89,37 @@ public class ServiceAccessTests
         using var access = new ServiceAccess(new MIPAddress("127.0.0.1", 1), "session") { ConnectTimeout = TimeSpan.FromSeconds(2) };
         var error = Assert.Throws<InvalidOperationException>(access.Initialize);
         Assert.Contains("127.0.0.1:1", error.Message, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public async Task A_service_that_restarted_is_reached_again_by_the_next_call()
+    {
+        var register = new FakeRegister();
+        await using var registerServer = LoopbackThriftServer.Start(new MMIRegisterService.AsyncProcessor(new MMIRegisterService.AsyncFromSync(register)));
+        var processor = new MInverseKinematicsService.AsyncProcessor(new MInverseKinematicsService.AsyncFromSync(new MirrorIK()));
+        var ikServer = LoopbackThriftServer.Start(processor);
+        var port = ikServer.Port;
+        register.Services.Add(new MServiceDescription(ServiceNames.InverseKinematics, "ik-1", "C#", new List<MIPAddress> { ikServer.Address }));
+        using var access = new ServiceAccess(registerServer.Address, "session");
+        Assert.Equal("True", access.IKService.GetStatus()["Running"]);
+
+        await ikServer.DisposeAsync();
+        Assert.Throws<MmiConnectionException>(() => access.IKService.GetStatus());
+        await using var restarted = LoopbackThriftServer.Start(processor, port);
+
+        Assert.Equal("True", access.IKService.GetStatus()["Running"]);
+        Assert.Equal(1, restarted.Accepted);
+    }
+
+    [Fact]
+    public void The_connect_timeout_is_part_of_the_client_options()
+    {
+        using var access = new ServiceAccess(new MIPAddress("127.0.0.1", 1), "session");
+        Assert.Equal(ThriftClientOptions.Default, access.ClientOptions);
+
+        access.ClientOptions = new ThriftClientOptions { CallTimeout = TimeSpan.FromSeconds(2) };
+        access.ConnectTimeout = TimeSpan.FromSeconds(1);
+
+        Assert.Equal(new ThriftClientOptions { ConnectTimeout = TimeSpan.FromSeconds(1), CallTimeout = TimeSpan.FromSeconds(2) }, access.ClientOptions);
     }
 }
