@@ -141,7 +141,8 @@ public abstract class ThriftClient<TClient> : IAsyncDisposable, IDisposable
                 catch (MmiConnectionException exception) when (exception is not MmiTimeoutException && attempt == 1 && reused && idempotent &&
                                                                Options.RetryIdempotentCalls)
                 {
-                    // Repeated on a new connection: the old one was already dead when the call went out on it.
+                    // A reused connection that breaks has most likely died before the call went out on it (the peer
+                    // restarted after the check above); a call that only reads is safe to send again on a new one.
                 }
             }
         }
