@@ -1,4 +1,4 @@
-using MMICSharp.Common.Communication;
+using MMICSharp.Clients;
 using Microsoft.Extensions.Logging;
 using MMIStandard;
 
@@ -18,7 +18,7 @@ internal sealed class Registration : IAsyncDisposable
     private readonly TimeSpan _checkInterval;
     private readonly ILogger _logger;
     private readonly CancellationTokenSource _stop = new();
-    private MMIRegisterService.Client? _client;
+    private readonly MMIRegisterServiceClient _client;
     private Task? _loop;
     private volatile bool _registered;
 
@@ -28,6 +28,8 @@ internal sealed class Registration : IAsyncDisposable
         _description = description;
         _checkInterval = checkInterval;
         _logger = logger;
+        // One persistent connection for registering and every liveness check; the client reconnects after failures.
+        _client = new MMIRegisterServiceClient(register, new ThriftClientOptions { ConnectTimeout = CallTimeout, CallTimeout = CallTimeout });
     }
 
     /// <summary>Whether the register currently lists this adapter (as of the last check).</summary>
@@ -46,11 +48,9 @@ internal sealed class Registration : IAsyncDisposable
         {
             try
             {
-                var client = await ConnectAsync().ConfigureAwait(false);
-                using var timeout = Deadline();
-                if (!_registered || !await IsListedAsync(client, timeout.Token).ConfigureAwait(false))
+                if (!_registered || !await IsListedAsync(_stop.Token).ConfigureAwait(false))
                 {
-                    var response = await client.RegisterAdapter(_description, timeout.Token).ConfigureAwait(false);
+                    var response = await _client.RegisterAdapter(_description, _stop.Token).ConfigureAwait(false);
                     if (!response.Successful)
                     {
                         throw new InvalidOperationException("the register refused: " + string.Join(" ", response.LogData ?? []));
@@ -72,7 +72,6 @@ internal sealed class Registration : IAsyncDisposable
             }
             catch (Exception e)
             {
-                Disconnect();
                 _registered = false;
                 failures++;
                 if (failures == 1 || failures % 20 == 0)
@@ -95,35 +94,10 @@ internal sealed class Registration : IAsyncDisposable
         }
     }
 
-    private async Task<bool> IsListedAsync(MMIRegisterService.Client client, CancellationToken token)
+    private async Task<bool> IsListedAsync(CancellationToken token)
     {
-        var adapters = await client.GetRegisteredAdapters(string.Empty, token).ConfigureAwait(false);
+        var adapters = await _client.GetRegisteredAdapters(string.Empty, token).ConfigureAwait(false);
         return adapters?.Any(a => a.ID == _description.ID) == true;
-    }
-
-    private async Task<MMIRegisterService.Client> ConnectAsync()
-    {
-        if (_client != null)
-        {
-            return _client;
-        }
-
-        var protocol = await ThriftConnection.OpenAsync(_register, CallTimeout, _stop.Token).ConfigureAwait(false);
-        _client = new MMIRegisterService.Client(protocol);
-        return _client;
-    }
-
-    private CancellationTokenSource Deadline()
-    {
-        var source = CancellationTokenSource.CreateLinkedTokenSource(_stop.Token);
-        source.CancelAfter(CallTimeout);
-        return source;
-    }
-
-    private void Disconnect()
-    {
-        _client?.Dispose();
-        _client = null;
     }
 
     /// <summary>Stops checking and unregisters (best effort: a register that is gone has nothing to forget).</summary>
@@ -139,10 +113,7 @@ internal sealed class Registration : IAsyncDisposable
         {
             try
             {
-                using var timeout = new CancellationTokenSource(CallTimeout);
-                var protocol = await ThriftConnection.OpenAsync(_register, CallTimeout, timeout.Token).ConfigureAwait(false);
-                using var client = new MMIRegisterService.Client(protocol);
-                await client.UnregisterAdapter(_description, timeout.Token).ConfigureAwait(false);
+                await _client.UnregisterAdapter(_description).ConfigureAwait(false);
                 _logger.LogInformation("Unregistered {Id} from the register.", _description.ID);
             }
             catch (Exception e)
@@ -151,7 +122,7 @@ internal sealed class Registration : IAsyncDisposable
             }
         }
 
-        Disconnect();
+        await _client.DisposeAsync().ConfigureAwait(false);
         _stop.Dispose();
     }
 }

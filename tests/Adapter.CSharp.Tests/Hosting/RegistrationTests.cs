@@ -48,6 +48,13 @@ public sealed class RegistrationTests
         Assert.Empty(register.Adapters);
     }
 
+    [Fact]
+    public async Task Two_adapters_cannot_share_a_port()
+    {
+        await using var first = RunningAdapter.StartWith(FixturePackages.Scripted);
+        Assert.Throws<System.Net.Sockets.SocketException>(() => MMIAdapterCSharp.Hosting.AdapterHost.Start(new MMIAdapterCSharp.Hosting.AdapterOptions { Address = first.Host.Address }));
+    }
+
     internal static int FreePort()
     {
         var listener = new System.Net.Sockets.TcpListener(System.Net.IPAddress.Loopback, 0);

@@ -91,7 +91,7 @@ public sealed class ThriftServer : IAsyncDisposable
         }
 
         var listener = new TcpListener(_options.Address, _options.Port);
-        listener.Server.SetSocketOption(SocketOptionLevel.Socket, SocketOptionName.ReuseAddress, true);
+        AllowRebindOverTimeWait(listener.Server);
         listener.Start(backlog: 512);
         _listener = listener;
     }
@@ -138,6 +138,27 @@ public sealed class ThriftServer : IAsyncDisposable
     {
         await StopAsync().ConfigureAwait(false);
         _stopping.Dispose();
+    }
+
+    /// <summary>
+    /// Lets a restarted server bind its port while connections of the previous one linger in TIME_WAIT, without letting
+    /// a second live server share the port. .NET's <see cref="SocketOptionName.ReuseAddress"/> cannot be used: on Linux
+    /// it also sets SO_REUSEPORT, and two adapters would then silently split one port's connections.
+    /// </summary>
+    private static void AllowRebindOverTimeWait(Socket socket)
+    {
+        if (OperatingSystem.IsLinux())
+        {
+            socket.SetRawSocketOption(1 /* SOL_SOCKET */, 2 /* SO_REUSEADDR */, BitConverter.GetBytes(1));
+        }
+        else if (OperatingSystem.IsMacOS() || OperatingSystem.IsFreeBSD())
+        {
+            socket.SetRawSocketOption(0xffff /* SOL_SOCKET */, 0x0004 /* SO_REUSEADDR */, BitConverter.GetBytes(1));
+        }
+        else if (OperatingSystem.IsWindows())
+        {
+            socket.ExclusiveAddressUse = true;
+        }
     }
 
     private async Task AcceptLoopAsync()
