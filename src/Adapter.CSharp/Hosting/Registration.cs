@@ -66,8 +66,9 @@ internal sealed class Registration : IAsyncDisposable
                 backoff = TimeSpan.FromMilliseconds(250);
                 await Task.Delay(_checkInterval, _stop.Token).ConfigureAwait(false);
             }
-            catch (OperationCanceledException) when (_stop.IsCancellationRequested)
+            catch (Exception) when (_stop.IsCancellationRequested)
             {
+                // Stopping: whatever the interrupted call threw, the registration itself is still in place.
                 break;
             }
             catch (Exception e)
@@ -109,7 +110,8 @@ internal sealed class Registration : IAsyncDisposable
             await _loop.ConfigureAwait(false);
         }
 
-        if (_registered)
+        // Unregister even if the last check failed: the register may still list the adapter.
+        if (Registrations > 0)
         {
             try
             {
