@@ -1,1 +1,3 @@
-return 0;
+using MMILauncher.Hosting;
+
+return await LauncherCommandLine.RunAsync(args).ConfigureAwait(false);

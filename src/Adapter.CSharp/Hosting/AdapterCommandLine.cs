@@ -25,8 +25,8 @@ public static class AdapterCommandLine
         run ??= RunAdapterAsync;
         var address = new Option<MIPAddress>("--address", "-a")
         {
-            Description = "Address to listen on, ip:port; 0.0.0.0:<port> listens on all interfaces. Defaults to 127.0.0.1:8900.",
-            CustomParser = ParseAddress,
+            Description = "Address to listen on, ip:port; 0.0.0.0:<port> listens on all interfaces, port 0 picks a free one. Defaults to 127.0.0.1:8900.",
+            CustomParser = ParseListenAddress,
         };
         var register = new Option<MIPAddress?>("--raddress", "-r")
         {
@@ -119,21 +119,21 @@ public static class AdapterCommandLine
 
     private static TimeSpan Span(double value, Func<double, TimeSpan> unit) => value == 0 ? Timeout.InfiniteTimeSpan : unit(value);
 
-    private static MIPAddress? ParseAddress(ArgumentResult result)
+    private static MIPAddress? ParseAddress(ArgumentResult result) => ParseAddress(result, MIPAddress.TryParse);
+
+    private static MIPAddress? ParseListenAddress(ArgumentResult result) => ParseAddress(result, MIPAddress.TryParseListenAddress);
+
+    private delegate bool AddressParser(string? text, [System.Diagnostics.CodeAnalysis.NotNullWhen(true)] out MIPAddress? address, [System.Diagnostics.CodeAnalysis.NotNullWhen(false)] out string? error);
+
+    private static MIPAddress? ParseAddress(ArgumentResult result, AddressParser parse)
     {
         var text = result.Tokens.Count > 0 ? result.Tokens[0].Value : string.Empty;
-        // Port 0 (let the system pick one) is not a valid address to connect to, but a valid one to listen on.
-        if (text.EndsWith(":0", StringComparison.Ordinal) && MIPAddress.TryParse(text[..^2] + ":1", out var anyPort, out _))
-        {
-            return new MIPAddress(anyPort.Address, 0);
-        }
-
-        if (MIPAddress.TryParse(text, out var parsed, out var error))
+        if (parse(text, out var parsed, out var error))
         {
             return parsed;
         }
 
-        result.AddError(error ?? $"'{text}' is not an address of the form ip:port.");
+        result.AddError(error);
         return null;
     }
 

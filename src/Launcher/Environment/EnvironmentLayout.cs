@@ -41,12 +41,14 @@ internal sealed class EnvironmentLayout
     /// Copies the bundled environment (the C# adapter and the bundled MMUs) into <paramref name="target"/>, leaving files
     /// that exist alone unless <paramref name="overwrite"/>; returns the number of files written.
     /// </summary>
-    public static int InitializeFromBundle(string target, bool overwrite)
+    public static int InitializeFromBundle(string target, bool overwrite) => InitializeFrom(BundledRoot, target, overwrite);
+
+    /// <summary>Copies the environment at <paramref name="source"/> into <paramref name="target"/> (see <see cref="InitializeFromBundle"/>).</summary>
+    public static int InitializeFrom(string source, string target, bool overwrite)
     {
-        var source = BundledRoot;
         if (!Directory.Exists(source))
         {
-            throw new DirectoryNotFoundException($"This launcher has no bundled environment at {source}; build the solution (dotnet build MMI.sln) to lay it out.");
+            throw new DirectoryNotFoundException($"There is no bundled environment at {source}; build the solution (dotnet build MMI.sln) to lay it out.");
         }
 
         var layout = new EnvironmentLayout(target).EnsureCreated();

@@ -64,10 +64,13 @@ internal sealed record ExecutableEntry(ExecutableKind Kind, string Folder, MExec
     {
         var manifest = Path.Combine(folder, Manifest.FileName);
         var description = Manifest.ReadExecutableDescription(manifest);
-        var validation = Manifest.Validate(description);
-        if (!validation.IsValid)
+        // The paper asks for a file extension, but a native Linux executable has none; the launcher runs it all the same.
+        var errors = Manifest.Validate(description).Errors
+            .Where(e => !(e.Field == nameof(MExecutableDescription.ExecutableName) && e.Message.Contains("has no extension", StringComparison.Ordinal)))
+            .ToArray();
+        if (errors.Length > 0)
         {
-            throw new InvalidDataException(string.Join("; ", validation.Errors.Select(e => e.ToString())));
+            throw new InvalidDataException(string.Join("; ", errors.Select(e => e.ToString())));
         }
 
         var properties = ReadExtraProperties(manifest);

@@ -14,7 +14,17 @@ public partial class MIPAddress
     }
 
     /// <summary>Reads <c>host:port</c>; on failure <paramref name="error"/> says why.</summary>
-    public static bool TryParse(string? text, [NotNullWhen(true)] out MIPAddress? address, [NotNullWhen(false)] out string? error)
+    public static bool TryParse(string? text, [NotNullWhen(true)] out MIPAddress? address, [NotNullWhen(false)] out string? error) =>
+        TryParse(text, 1, out address, out error);
+
+    /// <summary>
+    /// Reads <c>host:port</c> of an address to listen on, where port 0 is allowed and means "let the system choose a free
+    /// port"; on failure <paramref name="error"/> says why.
+    /// </summary>
+    public static bool TryParseListenAddress(string? text, [NotNullWhen(true)] out MIPAddress? address, [NotNullWhen(false)] out string? error) =>
+        TryParse(text, 0, out address, out error);
+
+    private static bool TryParse(string? text, int lowestPort, [NotNullWhen(true)] out MIPAddress? address, [NotNullWhen(false)] out string? error)
     {
         address = null;
         var trimmed = text?.Trim() ?? string.Empty;
@@ -26,9 +36,9 @@ public partial class MIPAddress
         }
 
         var host = trimmed[..colon].Trim('[', ']');
-        if (!int.TryParse(trimmed[(colon + 1)..], NumberStyles.None, CultureInfo.InvariantCulture, out var port) || port < 1 || port > 65535)
+        if (!int.TryParse(trimmed[(colon + 1)..], NumberStyles.None, CultureInfo.InvariantCulture, out var port) || port < lowestPort || port > 65535)
         {
-            error = $"'{text}' has no valid port; ports are 1 to 65535.";
+            error = $"'{text}' has no valid port; ports are {lowestPort} to 65535.";
             return false;
         }
 
