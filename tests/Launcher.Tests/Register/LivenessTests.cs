@@ -44,6 +44,24 @@ public class LivenessTests
     }
 
     [Fact]
+    public async Task An_adapter_registered_by_a_process_the_launcher_did_not_start_is_listed_checked_and_offers_its_MMUs()
+    {
+        await using var outside = Peers.Adapter(Peers.Mmu("py", "PythonMMU"));
+        await using var register = TestRegister.Start(TestRegister.FastLiveness);
+
+        // Exactly what a stand-alone adapter (e.g. MOSIM's Python adapter) does: its own client, its own description.
+        await using (var own = new MMICSharp.Clients.MMIRegisterServiceClient(register.Server.Address))
+        {
+            Assert.True((await own.RegisterAdapter(new MMIStandard.MAdapterDescription("Python adapter", "py-adapter", "Python", [outside.Address]))).Successful);
+        }
+
+        await Eventually.HoldsAsync(() => outside.Handler.StatusCalls >= 3, Deadline, "the outside adapter is checked like any other");
+        Assert.Equal("Python adapter", Assert.Single(await register.Client.GetRegisteredAdapters(string.Empty)).Name);
+        Assert.Equal(outside.Address.Port, Assert.Single(Assert.Single(await register.Client.GetAvailableMMUs(string.Empty)).Value).Port);
+        Assert.Equal(0, register.Server.Snapshot().Adapters.Single().ConsecutiveFailures);
+    }
+
+    [Fact]
     public async Task A_service_that_dies_is_removed_and_a_live_service_stays()
     {
         await using var dying = Peers.Service();
