@@ -70,7 +70,7 @@ public class AvailableMmusTests
         await using var hanging = Peers.Adapter(Peers.Mmu("slow", "Slow"));
         hanging.Handler.HangOnMmus = true;
         await using var live = Peers.Adapter(Peers.Mmu("nod", "NodAndShake"));
-        await using var register = TestRegister.Start(TestRegister.NoLiveness with { MmuQueryTimeout = TimeSpan.FromMilliseconds(300) });
+        await using var register = TestRegister.Start(TestRegister.NoLiveness with { MmuQueryTimeout = TimeSpan.FromMilliseconds(1500) });
         await register.Client.RegisterAdapter(Peers.AdapterDescription("hanging", hanging.Address));
         await register.Client.RegisterAdapter(Peers.AdapterDescription("live", live.Address));
 
@@ -78,7 +78,7 @@ public class AvailableMmusTests
         var mmus = await register.Client.GetAvailableMMUs(string.Empty);
 
         Assert.Equal("nod", Assert.Single(mmus).Key.ID);
-        Assert.InRange(watch.Elapsed, TimeSpan.Zero, TimeSpan.FromSeconds(3)); // not the 10 s call timeout of the test client
+        Assert.InRange(watch.Elapsed, TimeSpan.FromSeconds(1), TimeSpan.FromSeconds(8)); // cut off by the 1.5 s limit, not the 10 s call timeout of the test client
         Assert.Equal(1, hanging.Handler.MmuCalls);
     }
 

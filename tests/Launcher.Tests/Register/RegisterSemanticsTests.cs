@@ -146,6 +146,24 @@ public class RegisterSemanticsTests
     }
 
     [Fact]
+    public async Task Registrations_from_many_connections_at_once_are_all_kept()
+    {
+        await using var register = TestRegister.Start();
+
+        var responses = await Task.WhenAll(Enumerable.Range(0, 20).Select(async i =>
+        {
+            await using var client = new MMICSharp.Clients.MMIRegisterServiceClient(register.Server.Address);
+            var adapter = await client.RegisterAdapter(Peers.AdapterDescription("csharp", new MIPAddress("127.0.0.1", 9100 + i)));
+            var service = await client.RegisterService(Peers.ServiceDescription("ik", new MIPAddress("127.0.0.1", 9200 + i)));
+            return adapter.Successful && service.Successful;
+        }));
+
+        Assert.All(responses, Assert.True);
+        Assert.Equal(20, (await register.Client.GetRegisteredAdapters(string.Empty)).Select(a => a.Addresses[0].Port).Distinct().Count());
+        Assert.Equal(20, (await register.Client.GetRegisteredServices(string.Empty)).Count);
+    }
+
+    [Fact]
     public async Task CreateSessionID_returns_a_new_GUID_every_time()
     {
         await using var register = TestRegister.Start();

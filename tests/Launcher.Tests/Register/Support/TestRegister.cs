@@ -14,8 +14,10 @@ internal sealed class TestRegister : IAsyncDisposable
         Endpoint = new IPEndPoint(IPAddress.Loopback, 0),
         LivenessInterval = TimeSpan.FromHours(1),
         MmuCacheTtl = TimeSpan.FromHours(1),
-        CallTimeout = TimeSpan.FromSeconds(1),
-        MmuQueryTimeout = TimeSpan.FromSeconds(1),
+        // Generous: two cores run the tests in parallel and a first call JIT-compiles Thrift code; only dead or hanging
+        // fakes are meant to fail, and those fail by refusal or by never answering.
+        CallTimeout = TimeSpan.FromSeconds(5),
+        MmuQueryTimeout = TimeSpan.FromSeconds(5),
     };
 
     /// <summary>Checks every 100 ms, removal after 2 failures.</summary>
@@ -23,7 +25,6 @@ internal sealed class TestRegister : IAsyncDisposable
     {
         LivenessInterval = TimeSpan.FromMilliseconds(100),
         MaxConsecutiveFailures = 2,
-        CallTimeout = TimeSpan.FromMilliseconds(500),
     };
 
     private readonly ILoggerFactory _logging;
