@@ -67,7 +67,7 @@ public sealed class SnapshotTests
         printer.Show(one);
         printer.Show(one);
         var lines = StatusTable.Render(one).Count(c => c == '\n');
-        Assert.Contains($"\u001b[{lines}F\u001b[J", output.ToString());
+        Assert.True(output.ToString().Contains($"\u001b[{lines}F\u001b[J", StringComparison.Ordinal), "no cursor-up and clear sequence");
     }
 
     private static void Verify(string name, string actual, [CallerFilePath] string source = "")

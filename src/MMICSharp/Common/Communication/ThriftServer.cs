@@ -253,6 +253,11 @@ public sealed class ThriftServer : IAsyncDisposable
         catch (Exception) when (_stopping.IsCancellationRequested)
         {
         }
+        catch (TTransportException hangUp) when (hangUp.Type == TTransportException.ExceptionType.EndOfFile)
+        {
+            // The client hung up between calls: the normal end of a connection.
+            _logger.LogDebug("The connection from {Remote} was closed by the client.", remote);
+        }
         catch (Exception e) when (e is TTransportException or TProtocolException or IOException or SocketException or ObjectDisposedException)
         {
             _logger.LogInformation("Closed the connection from {Remote}: {Message}", remote, DescribeFailure(e));
@@ -287,7 +292,6 @@ public sealed class ThriftServer : IAsyncDisposable
 
     private static string DescribeFailure(Exception e) => e switch
     {
-        TTransportException { Type: TTransportException.ExceptionType.EndOfFile } => "the client closed it.",
         TProtocolException p => $"it sent bytes that are not a valid Thrift compact message: {Explain(p)}",
         _ => e.Message,
     };
