@@ -1,0 +1,199 @@
+using System.Globalization;
+using System.Text;
+using MMIAdapterCSharp.Hosting;
+using MMICSharp.Common.Communication;
+using MMIStandard;
+using Thrift.Transport.Client;
+
+namespace AdapterBench;
+
+/// <summary>The table: every target at every number of clients, in one process and one run.</summary>
+internal static class Matrix
+{
+    public const string Raw = "raw";
+    public const string Thrift = "thrift";
+    public const string Adapter = "adapter";
+    public const string AdapterInline = "adapter-inline";
+
+    public static async Task<int> RunAsync(BenchSettings settings)
+    {
+        var unknown = settings.Targets.Except([Raw, Thrift, Adapter, AdapterInline]).ToList();
+        if (unknown.Count > 0)
+        {
+            Console.Error.WriteLine($"Unknown target(s): {string.Join(", ", unknown)}.");
+            return 2;
+        }
+
+        if (!Directory.Exists(Path.Combine(settings.MmuRoot, "Scripted")))
+        {
+            Console.Error.WriteLine($"The Scripted fixture MMU is not in {settings.MmuRoot}; build bench/Adapter.Bench (it builds the fixture).");
+            return 2;
+        }
+
+        var (request, reply) = await Workload.SerializedRoundTripAsync().ConfigureAwait(false);
+        var posture = Workload.State(Workload.AvatarId(0)).Current.PostureData.Count;
+        Console.WriteLine($"Machine: {BenchSettings.Machine()}");
+        Console.WriteLine($"Posture: {posture} doubles; DoStep request {request.Length} B, bare echo reply {reply.Length} B.");
+
+        await using var raw = new RawEchoServer(request.Length, reply);
+        await using var thrift = new ThriftServer(new MMIAdapter.AsyncProcessor(new EchoService()));
+        thrift.Start();
+        var thriftPort = thrift.LocalEndpoint.Port;
+        var noDelay = await ThriftConnectionNoDelayAsync(thriftPort).ConfigureAwait(false);
+        Console.WriteLine($"A client socket opened as ThriftConnection.OpenAsync does has TcpClient.NoDelay = {noDelay}; the bench sets it to true itself for every target.");
+
+        var adapterOptions = new AdapterOptions { Address = new MIPAddress("127.0.0.1", 0), MmuRoots = [settings.MmuRoot], Register = false };
+        await using var adapter = AdapterHost.Start(adapterOptions);
+        await using var adapterInline = AdapterHost.Start(adapterOptions with { StepBudget = Timeout.InfiniteTimeSpan });
+
+        var results = new List<CellResult>();
+        var adapterReplyBytes = 0;
+        foreach (var count in settings.ClientCounts)
+        {
+            foreach (var target in settings.Targets)
+            {
+                CellResult cell;
+                switch (target)
+                {
+                    case Raw:
+                        cell = await MeasureAsync(target, count, settings, i => RawEchoClient.ConnectAsync(raw.Port, request, reply.Length)).ConfigureAwait(false);
+                        break;
+                    case Thrift:
+                        cell = await MeasureAsync(target, count, settings, i => ThriftDoStepClient.ConnectEchoAsync(thriftPort, i)).ConfigureAwait(false);
+                        break;
+                    default:
+                        var host = target == Adapter ? adapter : adapterInline;
+                        var run = $"{target}-{count}";
+                        cell = await MeasureAsync(target, count, settings, i => ThriftDoStepClient.ConnectAdapterAsync(host.Address.Port, run, i)).ConfigureAwait(false);
+                        if (adapterReplyBytes == 0)
+                        {
+                            adapterReplyBytes = await AdapterReplySizeAsync(host.Address.Port).ConfigureAwait(false);
+                        }
+
+                        break;
+                }
+
+                Console.WriteLine($"  {cell.Target,-15} {cell.Clients,3} clients: {cell.StepsPerSecond,9:N0} steps/s  p50 {cell.P50Us,7:N1} µs  p99 {cell.P99Us,8:N1} µs  calls/client {cell.MinCallsPerClient}–{cell.MaxCallsPerClient}  failed clients {cell.FailedClients} steps {cell.FailedSteps}  {cell.AllocatedBytesPerStep:N0} B/step  gen0 {cell.Gen0Collections} gen2 {cell.Gen2Collections}");
+                results.Add(cell);
+            }
+        }
+
+        var report = Report(settings, results, posture, request.Length, reply.Length, adapterReplyBytes, noDelay);
+        Console.WriteLine();
+        Console.WriteLine(report);
+        var path = settings.OutputPath("adapter.md");
+        Directory.CreateDirectory(Path.GetDirectoryName(path)!);
+        await File.WriteAllTextAsync(path, report).ConfigureAwait(false);
+        Console.WriteLine($"Written to {path}.");
+        return results.All(r => r.AllServed && r.FailedSteps == 0) ? 0 : 1;
+    }
+
+    private static async Task<CellResult> MeasureAsync(string target, int count, BenchSettings settings, Func<int, Task<IBenchClient>> connect)
+    {
+        // Connect and set up every client before the clock starts: setup is not what is measured.
+        var clients = await Task.WhenAll(Enumerable.Range(0, count).Select(connect)).ConfigureAwait(false);
+        try
+        {
+            Func<long>? failed = clients[0] is ThriftDoStepClient ? () => clients.Sum(c => ((ThriftDoStepClient)c).FailedSteps) : null;
+            return await LoadRun.RunAsync(target, clients, settings.Warmup, settings.Duration, failed).ConfigureAwait(false);
+        }
+        finally
+        {
+            foreach (var client in clients)
+            {
+                if (target is Adapter or AdapterInline)
+                {
+                    try
+                    {
+                        await ((ThriftDoStepClient)client).CloseSessionAsync().ConfigureAwait(false);
+                    }
+                    catch (Exception e)
+                    {
+                        Console.Error.WriteLine($"  CloseSession failed: {e.Message}");
+                    }
+                }
+
+                await client.DisposeAsync().ConfigureAwait(false);
+            }
+        }
+    }
+
+    /// <summary>Opens a client exactly as <see cref="ThriftConnection.OpenAsync"/> does and reports whether Nagle is off.</summary>
+    private static async Task<bool> ThriftConnectionNoDelayAsync(int port)
+    {
+        using var socket = new TSocketTransport("127.0.0.1", port, connectClient: false, ThriftConnection.CreateConfiguration(), 5000);
+        await socket.OpenAsync(CancellationToken.None).ConfigureAwait(false);
+        return socket.TcpClient.NoDelay;
+    }
+
+    /// <summary>Size of the MSimulationResult the adapter returns (the Scripted MMU adds a LogData line and an empty event list).</summary>
+    private static async Task<int> AdapterReplySizeAsync(int port)
+    {
+        await using var probe = (ThriftDoStepClient)await ThriftDoStepClient.ConnectAdapterAsync(port, "probe", 0).ConfigureAwait(false);
+        var result = await probe.Client.DoStep(Workload.TimeStep, Workload.State(Workload.AvatarId(0)), Workload.MmuId, Workload.SessionId("probe", 0)).ConfigureAwait(false);
+        await probe.CloseSessionAsync().ConfigureAwait(false);
+        return await Workload.SerializedSizeAsync(result).ConfigureAwait(false);
+    }
+
+    private static string Report(BenchSettings settings, List<CellResult> results, int posture, int requestBytes, int echoReplyBytes, int adapterReplyBytes, bool noDelay)
+    {
+        var c = CultureInfo.InvariantCulture;
+        var echoReplyStruct = echoReplyBytes;
+        var md = new StringBuilder();
+        md.AppendLine(c, $"# Adapter benchmark ({DateTime.UtcNow:yyyy-MM-dd HH:mm} UTC)");
+        md.AppendLine();
+        md.AppendLine(c, $"- Machine: {BenchSettings.Machine()}");
+        md.AppendLine(c, $"- Command: `{settings.Command}`");
+        md.AppendLine(c, $"- Per cell: {settings.Warmup.TotalSeconds:0} s warm-up, {settings.Duration.TotalSeconds:0} s measured; closed loop (each client sends its next DoStep when the reply arrives); one connection and, for the adapter, one session per client.");
+        md.AppendLine(c, $"- Payload: {posture} doubles in and out; DoStep call {requestBytes} B, bare echo reply message {echoReplyStruct} B{(adapterReplyBytes > 0 ? $", adapter's result struct {adapterReplyBytes} B (the Scripted MMU adds a LogData line and an empty event list)" : "")}.");
+        md.AppendLine(c, $"- TBufferedTransport 64 KiB + TCompactProtocol both ends, TCP_NODELAY on both ends (a socket opened as `ThriftConnection.OpenAsync` does has NoDelay = {(noDelay ? "true" : "false")} too).");
+        md.AppendLine("- Servers and clients in this one process; `alloc/step` counts both sides.");
+        md.AppendLine();
+        md.AppendLine("| target | clients | steps/s | p50 µs | p99 µs | p50 / thrift echo | clients served (calls per client min–max) | alloc/step B |");
+        md.AppendLine("| --- | ---: | ---: | ---: | ---: | ---: | --- | ---: |");
+        foreach (var r in results)
+        {
+            var baseline = results.FirstOrDefault(b => b.Target == Thrift && b.Clients == r.Clients);
+            var ratio = baseline == null || r.Target == Thrift ? "" : (r.P50Us / baseline.P50Us).ToString("0.00×", c);
+            var served = $"{(r.AllServed ? "all" : "NOT all")} {r.Clients - r.FailedClients}/{r.Clients} ({r.MinCallsPerClient:N0}–{r.MaxCallsPerClient:N0}){(r.FailedSteps > 0 ? $", {r.FailedSteps} failed steps" : "")}";
+            md.AppendLine(c, $"| {Describe(r.Target)} | {r.Clients} | {r.StepsPerSecond:N0} | {r.P50Us:N1} | {r.P99Us:N1} | {ratio} | {served} | {r.AllocatedBytesPerStep:N0} |");
+        }
+
+        md.AppendLine();
+        md.AppendLine("## Targets");
+        md.AppendLine();
+        foreach (var target in new[] { Adapter, AdapterInline }.Where(settings.Targets.Contains))
+        {
+            var rows = results.Where(r => r.Target == target).ToList();
+            var ratios = rows.Select(r => (r, b: results.FirstOrDefault(b => b.Target == Thrift && b.Clients == r.Clients))).Where(x => x.b != null).ToList();
+            if (ratios.Count > 0)
+            {
+                var worst = ratios.Max(x => x.r.P50Us / x.b!.P50Us);
+                md.AppendLine(c, $"- {Describe(target)}: p50 ≤ 1.25× bare Thrift echo — {(worst <= 1.25 ? "met" : "missed")} (worst {worst:0.00}× ; {string.Join(", ", ratios.Select(x => $"{x.r.Clients}: {x.r.P50Us / x.b!.P50Us:0.00}×"))})");
+            }
+
+            var at16 = rows.FirstOrDefault(r => r.Clients == 16);
+            if (at16 != null)
+            {
+                md.AppendLine(c, $"- {Describe(target)}: ≥ 10,000 DoStep/s at 16 clients — {(at16.StepsPerSecond >= 10_000 ? "met" : "missed")} ({at16.StepsPerSecond:N0}/s)");
+            }
+
+            var at64 = rows.FirstOrDefault(r => r.Clients == 64);
+            if (at64 != null)
+            {
+                md.AppendLine(c, $"- {Describe(target)}: 64 clients all served — {(at64.AllServed && at64.FailedSteps == 0 ? "met" : "missed")} (fewest calls of one client: {at64.MinCallsPerClient:N0})");
+            }
+        }
+
+        return md.ToString();
+    }
+
+    private static string Describe(string target) => target switch
+    {
+        Raw => "raw TCP echo",
+        Thrift => "bare Thrift echo",
+        Adapter => "adapter",
+        AdapterInline => "adapter, StepBudget ∞ (inline)",
+        _ => target,
+    };
+}
