@@ -16,7 +16,8 @@ internal sealed record CellResult(
     long FailedSteps,
     double AllocatedBytesPerStep,
     int Gen0Collections,
-    int Gen2Collections)
+    int Gen2Collections,
+    double CpuUsPerStep)
 {
     public double StepsPerSecond => Calls / Seconds;
 
@@ -104,7 +105,10 @@ internal static class LoadRun
         var allocatedBefore = GC.GetTotalAllocatedBytes(precise: false);
         var gen0Before = GC.CollectionCount(0);
         var gen2Before = GC.CollectionCount(2);
+        // CPU time of this process per step: far less disturbed by other load on the machine than wall-clock latency.
+        var cpuBefore = System.Diagnostics.Process.GetCurrentProcess().TotalProcessorTime;
         await Task.WhenAll(loops).ConfigureAwait(false);
+        var cpu = System.Diagnostics.Process.GetCurrentProcess().TotalProcessorTime - cpuBefore;
         var allocated = GC.GetTotalAllocatedBytes(precise: false) - allocatedBefore;
         var gen0 = GC.CollectionCount(0) - gen0Before;
         var gen2 = GC.CollectionCount(2) - gen2Before;
@@ -138,7 +142,8 @@ internal static class LoadRun
             (failedSteps?.Invoke() ?? 0) - failedBefore,
             total == 0 ? 0 : allocated / (double)total,
             gen0,
-            gen2);
+            gen2,
+            total == 0 ? 0 : cpu.TotalMicroseconds / total);
     }
 
     /// <summary>Nearest-rank percentile of sorted Stopwatch tick samples, in microseconds.</summary>

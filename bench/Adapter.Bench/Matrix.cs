@@ -73,7 +73,7 @@ internal static class Matrix
                         break;
                 }
 
-                Console.WriteLine($"  {cell.Target,-15} {cell.Clients,3} clients: {cell.StepsPerSecond,9:N0} steps/s  p50 {cell.P50Us,7:N1} µs  p99 {cell.P99Us,8:N1} µs  calls/client {cell.MinCallsPerClient}–{cell.MaxCallsPerClient}  failed clients {cell.FailedClients} steps {cell.FailedSteps}  {cell.AllocatedBytesPerStep:N0} B/step  gen0 {cell.Gen0Collections} gen2 {cell.Gen2Collections}");
+                Console.WriteLine($"  {cell.Target,-15} {cell.Clients,3} clients: {cell.StepsPerSecond,9:N0} steps/s  p50 {cell.P50Us,7:N1} µs  p99 {cell.P99Us,8:N1} µs  calls/client {cell.MinCallsPerClient}–{cell.MaxCallsPerClient}  failed clients {cell.FailedClients} steps {cell.FailedSteps}  {cell.AllocatedBytesPerStep:N0} B/step  {cell.CpuUsPerStep:N1} CPU µs/step  gen0 {cell.Gen0Collections} gen2 {cell.Gen2Collections}");
                 results.Add(cell);
             }
         }
@@ -147,16 +147,16 @@ internal static class Matrix
         md.AppendLine(c, $"- Per cell: {settings.Warmup.TotalSeconds:0} s warm-up, {settings.Duration.TotalSeconds:0} s measured; closed loop (each client sends its next DoStep when the reply arrives); one connection and, for the adapter, one session per client.");
         md.AppendLine(c, $"- Payload: {posture} doubles in and out; DoStep call {requestBytes} B, bare echo reply message {echoReplyStruct} B{(adapterReplyBytes > 0 ? $", adapter's result struct {adapterReplyBytes} B (the Scripted MMU adds a LogData line and an empty event list)" : "")}.");
         md.AppendLine(c, $"- TBufferedTransport 64 KiB + TCompactProtocol both ends, TCP_NODELAY on both ends (a socket opened as `ThriftConnection.OpenAsync` does has NoDelay = {(noDelay ? "true" : "false")} too).");
-        md.AppendLine("- Servers and clients in this one process; `alloc/step` counts both sides.");
+        md.AppendLine("- Servers and clients in this one process; `alloc/step` and `CPU µs/step` (process CPU time over the measured window / steps) count both sides.");
         md.AppendLine();
-        md.AppendLine("| target | clients | steps/s | p50 µs | p99 µs | p50 / thrift echo | clients served (calls per client min–max) | alloc/step B |");
-        md.AppendLine("| --- | ---: | ---: | ---: | ---: | ---: | --- | ---: |");
+        md.AppendLine("| target | clients | steps/s | p50 µs | p99 µs | p50 / thrift echo | clients served (calls per client min–max) | alloc/step B | CPU µs/step |");
+        md.AppendLine("| --- | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: |");
         foreach (var r in results)
         {
             var baseline = results.FirstOrDefault(b => b.Target == Thrift && b.Clients == r.Clients);
             var ratio = baseline == null || r.Target == Thrift ? "" : (r.P50Us / baseline.P50Us).ToString("0.00×", c);
             var served = $"{(r.AllServed ? "all" : "NOT all")} {r.Clients - r.FailedClients}/{r.Clients} ({r.MinCallsPerClient:N0}–{r.MaxCallsPerClient:N0}){(r.FailedSteps > 0 ? $", {r.FailedSteps} failed steps" : "")}";
-            md.AppendLine(c, $"| {Describe(r.Target)} | {r.Clients} | {r.StepsPerSecond:N0} | {r.P50Us:N1} | {r.P99Us:N1} | {ratio} | {served} | {r.AllocatedBytesPerStep:N0} |");
+            md.AppendLine(c, $"| {Describe(r.Target)} | {r.Clients} | {r.StepsPerSecond:N0} | {r.P50Us:N1} | {r.P99Us:N1} | {ratio} | {served} | {r.AllocatedBytesPerStep:N0} | {r.CpuUsPerStep:N1} |");
         }
 
         md.AppendLine();

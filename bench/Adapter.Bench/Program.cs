@@ -13,10 +13,11 @@ var soak = new Option<int>("--soak") { Description = "Instead of the table: run 
 var soakClients = new Option<int>("--soak-clients") { Description = "Concurrent clients during the soak.", DefaultValueFactory = _ => 16 };
 var output = new Option<FileInfo?>("--out") { Description = "Markdown report; defaults to artifacts/bench/adapter.md (soak: artifacts/bench/soak.md) in the repository." };
 var mmus = new Option<DirectoryInfo?>("--mmus") { Description = "MMU root holding the Scripted fixture; defaults to artifacts/fixtures/mmus in the repository." };
+var profile = new Option<bool>("--codec-profile") { Description = "Instead of the table: time the Thrift encode/decode steps of one DoStep on memory buffers (no sockets)." };
 var adapterDll = new Option<FileInfo?>("--adapter-dll") { Description = "MMIAdapterCSharp.dll to run for the soak; defaults to the one built beside this program." };
 
 var root = new RootCommand("DoStep round trips over loopback: raw TCP echo, bare Thrift echo and the C# adapter at 1/4/16/64 clients; or a memory soak of the adapter process.");
-foreach (var option in new Option[] { duration, warmup, clients, targets, soak, soakClients, output, mmus, adapterDll })
+foreach (var option in new Option[] { duration, warmup, clients, targets, soak, soakClients, output, mmus, adapterDll, profile })
 {
     root.Options.Add(option);
 }
@@ -34,6 +35,6 @@ root.SetAction((parse, cancel) =>
         parse.GetValue(mmus),
         parse.GetValue(adapterDll),
         "dotnet run -c Release --project bench/Adapter.Bench -- " + string.Join(' ', args));
-    return settings.SoakSeconds > 0 ? Soak.RunAsync(settings) : Matrix.RunAsync(settings);
+    return parse.GetValue(profile) ? CodecProfile.RunAsync(settings) : settings.SoakSeconds > 0 ? Soak.RunAsync(settings) : Matrix.RunAsync(settings);
 });
 return await root.Parse(args).InvokeAsync();
