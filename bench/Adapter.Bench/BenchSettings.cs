@@ -8,6 +8,7 @@ internal sealed record BenchSettings(
     TimeSpan Warmup,
     IReadOnlyList<int> ClientCounts,
     IReadOnlyList<string> Targets,
+    int Repeat,
     int SoakSeconds,
     int SoakClients,
     FileInfo? Output,

@@ -46,46 +46,54 @@ internal static class Matrix
         await using var adapter = AdapterHost.Start(adapterOptions);
         await using var adapterInline = AdapterHost.Start(adapterOptions with { StepBudget = Timeout.InfiniteTimeSpan });
 
-        var results = new List<CellResult>();
+        var runs = new List<List<CellResult>>();
         var adapterReplyBytes = 0;
-        foreach (var count in settings.ClientCounts)
+        for (var repeat = 1; repeat <= settings.Repeat; repeat++)
         {
-            foreach (var target in settings.Targets)
+            Console.WriteLine($"Run {repeat} of {settings.Repeat}:");
+            var results = new List<CellResult>();
+            foreach (var count in settings.ClientCounts)
             {
-                CellResult cell;
-                switch (target)
+                // All targets at one client count back to back, so a burst of other load on the machine hits them alike.
+                foreach (var target in settings.Targets)
                 {
-                    case Raw:
-                        cell = await MeasureAsync(target, count, settings, i => RawEchoClient.ConnectAsync(raw.Port, request, reply.Length)).ConfigureAwait(false);
-                        break;
-                    case Thrift:
-                        cell = await MeasureAsync(target, count, settings, i => ThriftDoStepClient.ConnectEchoAsync(thriftPort, i)).ConfigureAwait(false);
-                        break;
-                    default:
-                        var host = target == Adapter ? adapter : adapterInline;
-                        var run = $"{target}-{count}";
-                        cell = await MeasureAsync(target, count, settings, i => ThriftDoStepClient.ConnectAdapterAsync(host.Address.Port, run, i)).ConfigureAwait(false);
-                        if (adapterReplyBytes == 0)
-                        {
-                            adapterReplyBytes = await AdapterReplySizeAsync(host.Address.Port).ConfigureAwait(false);
-                        }
+                    CellResult cell;
+                    switch (target)
+                    {
+                        case Raw:
+                            cell = await MeasureAsync(target, count, settings, i => RawEchoClient.ConnectAsync(raw.Port, request, reply.Length)).ConfigureAwait(false);
+                            break;
+                        case Thrift:
+                            cell = await MeasureAsync(target, count, settings, i => ThriftDoStepClient.ConnectEchoAsync(thriftPort, i)).ConfigureAwait(false);
+                            break;
+                        default:
+                            var host = target == Adapter ? adapter : adapterInline;
+                            var run = $"{target}-{count}-{repeat}";
+                            cell = await MeasureAsync(target, count, settings, i => ThriftDoStepClient.ConnectAdapterAsync(host.Address.Port, run, i)).ConfigureAwait(false);
+                            if (adapterReplyBytes == 0)
+                            {
+                                adapterReplyBytes = await AdapterReplySizeAsync(host.Address.Port).ConfigureAwait(false);
+                            }
 
-                        break;
+                            break;
+                    }
+
+                    Console.WriteLine($"  {cell.Target,-15} {cell.Clients,3} clients: {cell.StepsPerSecond,9:N0} steps/s  p50 {cell.P50Us,7:N1} µs  p99 {cell.P99Us,8:N1} µs  calls/client {cell.MinCallsPerClient}–{cell.MaxCallsPerClient}  failed clients {cell.FailedClients} steps {cell.FailedSteps}  {cell.AllocatedBytesPerStep:N0} B/step  {cell.CpuUsPerStep:N1} CPU µs/step  gen0 {cell.Gen0Collections} gen2 {cell.Gen2Collections}");
+                    results.Add(cell);
                 }
-
-                Console.WriteLine($"  {cell.Target,-15} {cell.Clients,3} clients: {cell.StepsPerSecond,9:N0} steps/s  p50 {cell.P50Us,7:N1} µs  p99 {cell.P99Us,8:N1} µs  calls/client {cell.MinCallsPerClient}–{cell.MaxCallsPerClient}  failed clients {cell.FailedClients} steps {cell.FailedSteps}  {cell.AllocatedBytesPerStep:N0} B/step  {cell.CpuUsPerStep:N1} CPU µs/step  gen0 {cell.Gen0Collections} gen2 {cell.Gen2Collections}");
-                results.Add(cell);
             }
+
+            runs.Add(results);
         }
 
-        var report = Report(settings, results, posture, request.Length, reply.Length, adapterReplyBytes, noDelay);
+        var report = Report(settings, runs, posture, request.Length, reply.Length, adapterReplyBytes, noDelay);
         Console.WriteLine();
         Console.WriteLine(report);
         var path = settings.OutputPath("adapter.md");
         Directory.CreateDirectory(Path.GetDirectoryName(path)!);
         await File.WriteAllTextAsync(path, report).ConfigureAwait(false);
         Console.WriteLine($"Written to {path}.");
-        return results.All(r => r.AllServed && r.FailedSteps == 0) ? 0 : 1;
+        return runs.SelectMany(r => r).All(r => r.AllServed && r.FailedSteps == 0) ? 0 : 1;
     }
 
     private static async Task<CellResult> MeasureAsync(string target, int count, BenchSettings settings, Func<int, Task<IBenchClient>> connect)
@@ -135,28 +143,55 @@ internal static class Matrix
         return await Workload.SerializedSizeAsync(result).ConfigureAwait(false);
     }
 
-    private static string Report(BenchSettings settings, List<CellResult> results, int posture, int requestBytes, int echoReplyBytes, int adapterReplyBytes, bool noDelay)
+    /// <summary>One cell over all runs: medians, because single runs on a shared 2-core machine swing widely.</summary>
+    private sealed record Summary(string Target, int Clients, double StepsPerSecond, double P50Us, double P99Us, double? Ratio, double? RatioMin, double? RatioMax,
+        bool AllServed, long FewestCalls, long FailedSteps, double AllocatedBytesPerStep, double CpuUsPerStep);
+
+    private static List<Summary> Summarize(List<List<CellResult>> runs)
+    {
+        var summaries = new List<Summary>();
+        foreach (var first in runs[0])
+        {
+            var cells = runs.Select(run => run.First(r => r.Target == first.Target && r.Clients == first.Clients)).ToList();
+            var ratios = first.Target == Thrift
+                ? []
+                : runs.Select(run => (cell: run.First(r => r.Target == first.Target && r.Clients == first.Clients), echo: run.FirstOrDefault(r => r.Target == Thrift && r.Clients == first.Clients)))
+                    .Where(x => x.echo != null).Select(x => x.cell.P50Us / x.echo!.P50Us).ToList();
+            summaries.Add(new Summary(first.Target, first.Clients, Median(cells.Select(c => c.StepsPerSecond)), Median(cells.Select(c => c.P50Us)), Median(cells.Select(c => c.P99Us)),
+                ratios.Count > 0 ? Median(ratios) : null, ratios.Count > 0 ? ratios.Min() : null, ratios.Count > 0 ? ratios.Max() : null,
+                cells.All(c => c.AllServed), cells.Min(c => c.MinCallsPerClient), cells.Sum(c => c.FailedSteps),
+                Median(cells.Select(c => c.AllocatedBytesPerStep)), Median(cells.Select(c => c.CpuUsPerStep))));
+        }
+
+        return summaries;
+    }
+
+    private static double Median(IEnumerable<double> values)
+    {
+        var sorted = values.Order().ToArray();
+        return sorted.Length % 2 == 1 ? sorted[sorted.Length / 2] : (sorted[(sorted.Length / 2) - 1] + sorted[sorted.Length / 2]) / 2;
+    }
+
+    private static string Report(BenchSettings settings, List<List<CellResult>> runs, int posture, int requestBytes, int echoReplyBytes, int adapterReplyBytes, bool noDelay)
     {
         var c = CultureInfo.InvariantCulture;
-        var echoReplyStruct = echoReplyBytes;
+        var summaries = Summarize(runs);
         var md = new StringBuilder();
         md.AppendLine(c, $"# Adapter benchmark ({DateTime.UtcNow:yyyy-MM-dd HH:mm} UTC)");
         md.AppendLine();
-        md.AppendLine(c, $"- Machine: {BenchSettings.Machine()}");
+        md.AppendLine(c, $"- Machine: {BenchSettings.Machine()}; load average at the end: {LoadAverage()}");
         md.AppendLine(c, $"- Command: `{settings.Command}`");
-        md.AppendLine(c, $"- Per cell: {settings.Warmup.TotalSeconds:0} s warm-up, {settings.Duration.TotalSeconds:0} s measured; closed loop (each client sends its next DoStep when the reply arrives); one connection and, for the adapter, one session per client.");
-        md.AppendLine(c, $"- Payload: {posture} doubles in and out; DoStep call {requestBytes} B, bare echo reply message {echoReplyStruct} B{(adapterReplyBytes > 0 ? $", adapter's result struct {adapterReplyBytes} B (the Scripted MMU adds a LogData line and an empty event list)" : "")}.");
+        md.AppendLine(c, $"- {runs.Count} run(s); per cell {settings.Warmup.TotalSeconds:0} s warm-up, {settings.Duration.TotalSeconds:0} s measured; closed loop (each client sends its next DoStep when the reply arrives); one connection and, for the adapter, one session per client. Figures are medians over the runs; the ratio column gives the median and range of the per-run ratios.");
+        md.AppendLine(c, $"- Payload: {posture} doubles in and out; DoStep call {requestBytes} B, bare echo reply message {echoReplyBytes} B{(adapterReplyBytes > 0 ? $", adapter's result struct {adapterReplyBytes} B (the Scripted MMU adds a LogData line and an empty event list)" : "")}.");
         md.AppendLine(c, $"- TBufferedTransport 64 KiB + TCompactProtocol both ends, TCP_NODELAY on both ends (a socket opened as `ThriftConnection.OpenAsync` does has NoDelay = {(noDelay ? "true" : "false")} too).");
         md.AppendLine("- Servers and clients in this one process; `alloc/step` and `CPU µs/step` (process CPU time over the measured window / steps) count both sides.");
         md.AppendLine();
-        md.AppendLine("| target | clients | steps/s | p50 µs | p99 µs | p50 / thrift echo | clients served (calls per client min–max) | alloc/step B | CPU µs/step |");
+        md.AppendLine("| target | clients | steps/s | p50 µs | p99 µs | p50 / bare Thrift echo | all clients served (fewest calls of one client) | alloc/step B | CPU µs/step |");
         md.AppendLine("| --- | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: |");
-        foreach (var r in results)
+        foreach (var r in summaries)
         {
-            var baseline = results.FirstOrDefault(b => b.Target == Thrift && b.Clients == r.Clients);
-            var ratio = baseline == null || r.Target == Thrift ? "" : (r.P50Us / baseline.P50Us).ToString("0.00×", c);
-            var served = $"{(r.AllServed ? "all" : "NOT all")} {r.Clients - r.FailedClients}/{r.Clients} ({r.MinCallsPerClient:N0}–{r.MaxCallsPerClient:N0}){(r.FailedSteps > 0 ? $", {r.FailedSteps} failed steps" : "")}";
-            md.AppendLine(c, $"| {Describe(r.Target)} | {r.Clients} | {r.StepsPerSecond:N0} | {r.P50Us:N1} | {r.P99Us:N1} | {ratio} | {served} | {r.AllocatedBytesPerStep:N0} | {r.CpuUsPerStep:N1} |");
+            var ratio = r.Ratio is { } median ? (runs.Count > 1 ? $"{median:0.00}× ({r.RatioMin:0.00}–{r.RatioMax:0.00})" : $"{median:0.00}×") : "";
+            md.AppendLine(c, $"| {Describe(r.Target)} | {r.Clients} | {r.StepsPerSecond:N0} | {r.P50Us:N1} | {r.P99Us:N1} | {ratio} | {(r.AllServed ? "yes" : "NO")} ({r.FewestCalls:N0}){(r.FailedSteps > 0 ? $", {r.FailedSteps} failed steps" : "")} | {r.AllocatedBytesPerStep:N0} | {r.CpuUsPerStep:N1} |");
         }
 
         md.AppendLine();
@@ -164,29 +199,51 @@ internal static class Matrix
         md.AppendLine();
         foreach (var target in new[] { Adapter, AdapterInline }.Where(settings.Targets.Contains))
         {
-            var rows = results.Where(r => r.Target == target).ToList();
-            var ratios = rows.Select(r => (r, b: results.FirstOrDefault(b => b.Target == Thrift && b.Clients == r.Clients))).Where(x => x.b != null).ToList();
-            if (ratios.Count > 0)
+            var rows = summaries.Where(r => r.Target == target && r.Ratio != null).ToList();
+            if (rows.Count > 0)
             {
-                var worst = ratios.Max(x => x.r.P50Us / x.b!.P50Us);
-                md.AppendLine(c, $"- {Describe(target)}: p50 ≤ 1.25× bare Thrift echo — {(worst <= 1.25 ? "met" : "missed")} (worst {worst:0.00}× ; {string.Join(", ", ratios.Select(x => $"{x.r.Clients}: {x.r.P50Us / x.b!.P50Us:0.00}×"))})");
+                var worst = rows.MaxBy(r => r.Ratio!.Value)!;
+                md.AppendLine(c, $"- {Describe(target)}: p50 ≤ 1.25× bare Thrift echo — {(worst.Ratio <= 1.25 ? "met" : "missed")} on the medians (worst {worst.Ratio:0.00}× at {worst.Clients} clients; {string.Join(", ", rows.Select(r => $"{r.Clients}: {r.Ratio:0.00}×"))}); single runs ranged {rows.Min(r => r.RatioMin):0.00}–{rows.Max(r => r.RatioMax):0.00}×");
             }
 
-            var at16 = rows.FirstOrDefault(r => r.Clients == 16);
+            var at16 = summaries.FirstOrDefault(r => r.Target == target && r.Clients == 16);
             if (at16 != null)
             {
-                md.AppendLine(c, $"- {Describe(target)}: ≥ 10,000 DoStep/s at 16 clients — {(at16.StepsPerSecond >= 10_000 ? "met" : "missed")} ({at16.StepsPerSecond:N0}/s)");
+                var echo16 = summaries.FirstOrDefault(r => r.Target == Thrift && r.Clients == 16);
+                md.AppendLine(c, $"- {Describe(target)}: ≥ 10,000 DoStep/s at 16 clients — {(at16.StepsPerSecond >= 10_000 ? "met" : "missed")} ({at16.StepsPerSecond:N0}/s{(echo16 != null ? $"; the bare Thrift echo: {echo16.StepsPerSecond:N0}/s" : "")})");
             }
 
-            var at64 = rows.FirstOrDefault(r => r.Clients == 64);
+            var at64 = summaries.FirstOrDefault(r => r.Target == target && r.Clients == 64);
             if (at64 != null)
             {
-                md.AppendLine(c, $"- {Describe(target)}: 64 clients all served — {(at64.AllServed && at64.FailedSteps == 0 ? "met" : "missed")} (fewest calls of one client: {at64.MinCallsPerClient:N0})");
+                md.AppendLine(c, $"- {Describe(target)}: 64 clients all served — {(at64.AllServed && at64.FailedSteps == 0 ? "met" : "missed")} (fewest calls of one client in any run: {at64.FewestCalls:N0})");
+            }
+        }
+
+        if (runs.Count > 1)
+        {
+            md.AppendLine();
+            md.AppendLine("## Each run");
+            for (var i = 0; i < runs.Count; i++)
+            {
+                md.AppendLine();
+                md.AppendLine(c, $"Run {i + 1}:");
+                md.AppendLine();
+                md.AppendLine("| target | clients | steps/s | p50 µs | p99 µs | p50 / echo | calls per client | CPU µs/step |");
+                md.AppendLine("| --- | ---: | ---: | ---: | ---: | ---: | --- | ---: |");
+                foreach (var r in runs[i])
+                {
+                    var echo = runs[i].FirstOrDefault(b => b.Target == Thrift && b.Clients == r.Clients);
+                    var ratio = echo == null || r.Target == Thrift ? "" : (r.P50Us / echo.P50Us).ToString("0.00×", c);
+                    md.AppendLine(c, $"| {Describe(r.Target)} | {r.Clients} | {r.StepsPerSecond:N0} | {r.P50Us:N1} | {r.P99Us:N1} | {ratio} | {r.MinCallsPerClient:N0}–{r.MaxCallsPerClient:N0}{(r.AllServed ? "" : $", {r.FailedClients} clients failed")} | {r.CpuUsPerStep:N1} |");
+                }
             }
         }
 
         return md.ToString();
     }
+
+    private static string LoadAverage() => File.Exists("/proc/loadavg") ? string.Join(' ', File.ReadAllText("/proc/loadavg").Split(' ').Take(3)) : "unknown";
 
     private static string Describe(string target) => target switch
     {

@@ -9,6 +9,7 @@ var targets = new Option<string>("--targets")
     Description = "Comma-separated targets: raw (TCP echo of the same bytes), thrift (bare Thrift echo), adapter (default step budget), adapter-inline (StepBudget = infinite: the MMU runs on the connection's thread).",
     DefaultValueFactory = _ => "raw,thrift,adapter,adapter-inline",
 };
+var repeat = new Option<int>("--repeat") { Description = "Run the whole table this many times and report medians (single runs on a shared machine are noisy).", DefaultValueFactory = _ => 1 };
 var soak = new Option<int>("--soak") { Description = "Instead of the table: run the adapter as its own process for this many seconds and sample its memory every second (0 = no soak).", DefaultValueFactory = _ => 0 };
 var soakClients = new Option<int>("--soak-clients") { Description = "Concurrent clients during the soak.", DefaultValueFactory = _ => 16 };
 var output = new Option<FileInfo?>("--out") { Description = "Markdown report; defaults to artifacts/bench/adapter.md (soak: artifacts/bench/soak.md) in the repository." };
@@ -17,7 +18,7 @@ var profile = new Option<bool>("--codec-profile") { Description = "Instead of th
 var adapterDll = new Option<FileInfo?>("--adapter-dll") { Description = "MMIAdapterCSharp.dll to run for the soak; defaults to the one built beside this program." };
 
 var root = new RootCommand("DoStep round trips over loopback: raw TCP echo, bare Thrift echo and the C# adapter at 1/4/16/64 clients; or a memory soak of the adapter process.");
-foreach (var option in new Option[] { duration, warmup, clients, targets, soak, soakClients, output, mmus, adapterDll, profile })
+foreach (var option in new Option[] { duration, warmup, clients, targets, repeat, soak, soakClients, output, mmus, adapterDll, profile })
 {
     root.Options.Add(option);
 }
@@ -29,6 +30,7 @@ root.SetAction((parse, cancel) =>
         TimeSpan.FromSeconds(parse.GetValue(warmup)),
         [.. parse.GetValue(clients)!.Split(',', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries).Select(int.Parse)],
         [.. parse.GetValue(targets)!.Split(',', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries)],
+        Math.Max(1, parse.GetValue(repeat)),
         parse.GetValue(soak),
         parse.GetValue(soakClients),
         parse.GetValue(output),
