@@ -81,7 +81,7 @@ internal sealed class ThriftDoStepClient : IBenchClient
         var tcp = new TcpClient(AddressFamily.InterNetwork) { NoDelay = true };
         await tcp.ConnectAsync(IPAddress.Loopback, port).ConfigureAwait(false);
         var socket = new TSocketTransport(tcp, ThriftConnection.CreateConfiguration());
-        var buffered = new TBufferedTransport(socket, ThriftConnection.BufferSize);
+        var buffered = new FixedBufferTransport(socket, ThriftConnection.BufferSize);
         return new MMIAdapter.Client(new TCompactProtocol(buffered));
     }
 

@@ -85,7 +85,7 @@ public static class ThriftConnection
             }
 
             var socket = new TSocketTransport(tcp, CreateConfiguration());
-            return (tcp, new TBufferedTransport(socket, BufferSize));
+            return (tcp, new FixedBufferTransport(socket, BufferSize));
         }
         catch
         {

@@ -216,7 +216,7 @@ public sealed class ThriftServer : IAsyncDisposable
         {
             client.NoDelay = true;
             using var socket = new TSocketTransport(client, configuration);
-            using var transport = new TBufferedTransport(socket, _options.BufferSize);
+            using var transport = new FixedBufferTransport(socket, _options.BufferSize);
             var input = new CallRecordingProtocol(new TCompactProtocol(transport));
             var output = new TCompactProtocol(transport);
             var token = _stopping.Token;
