@@ -1,0 +1,477 @@
+using System.Globalization;
+using MMICSharp.Common;
+using MMICSharp.Common.Attributes;
+using MMIStandard;
+using MMUs.BlendReach.Blending;
+using MMUs.BlendReach.Kinematics;
+using MMUs.BlendReach.Synthesis;
+
+namespace MMUs.BlendReach;
+
+/// <summary>
+/// The paper's reach MMU (§4.2) without a game engine: it blends reach clips in a 2D freeform directional blend space,
+/// chooses the blend parameters from a lookup table of wrist positions relative to the pelvis, and plays the blend from
+/// the incoming posture to the target and holds it there.
+/// </summary>
+[MMUDescription("MMI.NET contributors", "1.0", "BlendReach", "Pose/Reach", "",
+    "Reaches a point with one hand by blending reach clips (paper section 4.2).",
+    "Blends thirteen reach clips (idle; front, side, across and behind at three heights) for one arm in a 2D freeform directional blend space, mirrored for the other arm. The blend parameters for a target come from a lookup table of 101 x 101 samples of wrist positions relative to the pelvis, interpolated between the nearest entries; an optional final IK refinement puts the wrist exactly on the target. Targets farther than 0.1 m from every table entry are refused.",
+    VendorDomain = "mmi.net")]
+public sealed class BlendReachMMU : MMUBase
+{
+    /// <summary>Name of the instruction property with the ID of the target scene object.</summary>
+    public const string TargetIdProperty = "TargetID";
+
+    /// <summary>Name of the instruction property with the name of the target scene object (the paper's form).</summary>
+    public const string GoalObjectNameProperty = "GoalObjectName";
+
+    /// <summary>Name of the instruction property with an explicit world target "x,y,z" in metres.</summary>
+    public const string TargetPositionProperty = "TargetPosition";
+
+    /// <summary>Default blend-in time from the incoming posture, seconds.</summary>
+    public const double DefaultBlendInDuration = 0.3;
+
+    /// <summary>Default time the hand stays at the target before <c>end</c>, seconds.</summary>
+    public const double DefaultHoldDuration = 0.5;
+
+    private static readonly V3 NoError = V3.Zero;
+
+    private ReachModel? _model;
+    private SkeletonModel? _skeleton;
+    private Active? _active;
+    private List<double>? _lastPosture;
+
+    /// <summary>Creates the MMU.</summary>
+    public BlendReachMMU()
+    {
+        Name = "BlendReach";
+        MotionType = "Pose/Reach";
+    }
+
+    /// <summary>How the table was obtained at the last <see cref="Initialize"/> ("shipped" or "rebuilt") and how long it took.</summary>
+    public string TableReport => _model is null ? "not initialised" : $"{_model.TableSource} in {_model.TableTime.TotalMilliseconds:F1} ms";
+
+    /// <summary>Loads the clips onto the avatar and prepares the lookup tables of both arms.</summary>
+    /// <param name="avatarDescription">The avatar; its segment lengths decide whether the shipped table fits.</param>
+    /// <param name="properties">Optional <c>ClipsFolder</c> (a folder with blend-space.json and BVH clips, default the
+    /// package's Clips folder) and <c>BlendMode</c> (FreeformDirectional, the default, or FreeformCartesian).</param>
+    /// <returns>Success, or failure with the reason in LogData.</returns>
+    [MParameter("ClipsFolder", "string", "Initialize: folder with blend-space.json and the BVH clips; default the package's Clips folder.", false)]
+    [MParameter("BlendMode", "string", "Initialize: FreeformDirectional (default) or FreeformCartesian.", false)]
+    public override MBoolResponse Initialize(MAvatarDescription avatarDescription, Dictionary<string, string> properties)
+    {
+        var response = base.Initialize(avatarDescription, properties);
+        if (!response.Successful)
+        {
+            return response;
+        }
+
+        properties ??= [];
+        var home = Path.GetDirectoryName(typeof(BlendReachMMU).Assembly.Location) ?? AppContext.BaseDirectory;
+        var clips = properties.TryGetValue("ClipsFolder", out var folder) && !string.IsNullOrWhiteSpace(folder) ? folder : Path.Combine(home, "Clips");
+        BlendSpaceMode? mode = null;
+        if (properties.TryGetValue("BlendMode", out var modeText) && !string.IsNullOrWhiteSpace(modeText))
+        {
+            if (!Enum.TryParse<BlendSpaceMode>(modeText, ignoreCase: true, out var parsed))
+            {
+                return Failure($"BlendMode '{modeText}' is neither FreeformDirectional nor FreeformCartesian.");
+            }
+
+            mode = parsed;
+        }
+
+        try
+        {
+            var shipped = properties.ContainsKey("ClipsFolder") ? null : Path.Combine(home, "Data", ReachTableBuilder.DefaultFileName);
+            _model = ReachModel.Create(clips, shipped, avatarDescription, mode);
+            _skeleton = _model.Library.Skeleton;
+        }
+        catch (Exception e) when (e is IOException or ArgumentException or InvalidDataException or FormatException or UnauthorizedAccessException or System.Text.Json.JsonException)
+        {
+            return Failure($"BlendReach could not load its clips from {clips}: {e.Message}");
+        }
+
+        _active = null;
+        return new MBoolResponse(true) { LogData = [$"Reach table {TableReport}."] };
+    }
+
+    /// <summary>Starts a reach: resolves the target, converts it to the pelvis frame and looks up the blend.</summary>
+    /// <param name="instruction">The reach instruction.</param>
+    /// <param name="simulationState">The posture the reach starts from.</param>
+    /// <returns>Success, or failure when the target is missing or out of reach (distance in LogData).</returns>
+    [MParameter("TargetID", "ID", "ID of the scene object to reach (its transform position, looked up through SceneAccess).", false)]
+    [MParameter("GoalObjectName", "string", "Name of the scene object to reach (the paper's parameter); used when TargetID is absent.", false)]
+    [MParameter("TargetPosition", "Vector3", "Explicit world target \"x,y,z\" in metres; takes precedence over constraints and scene objects.", false)]
+    [MParameter("Hand", "string", "Left or Right (default Right); the left arm mirrors the right-arm clips.", false)]
+    [MParameter("Interpolate", "bool", "true (default): blend parameters interpolated between the nearest table entries; false: nearest entry only, as in the paper.", false)]
+    [MParameter("Refine", "bool", "true: a final two-bone IK correction puts the wrist exactly on the target; default false.", false)]
+    [MParameter("BlendInDuration", "float", "Seconds to blend from the incoming posture into the reach; default 0.3.", false)]
+    [MParameter("HoldDuration", "float", "Seconds the hand stays at the target between stroke_end and end; default 0.5.", false)]
+    public override MBoolResponse AssignInstruction(MInstruction instruction, MSimulationState simulationState)
+    {
+        if (_model is null || _skeleton is null)
+        {
+            return Failure("BlendReach is not initialised; call Initialize first.");
+        }
+
+        if (instruction is null)
+        {
+            return Failure("AssignInstruction needs an instruction.");
+        }
+
+        var current = simulationState?.Current?.PostureData;
+        if (current is null || current.Count < _skeleton.ValueCount)
+        {
+            return Failure($"AssignInstruction needs the current posture ({_skeleton.ValueCount} values).");
+        }
+
+        var properties = instruction.Properties ?? [];
+        if (!TryReadOptions(properties, out var options, out var error))
+        {
+            return Failure(error);
+        }
+
+        var plan = TryPlan(instruction, current, options, out error);
+        if (plan is null)
+        {
+            return Failure(error);
+        }
+
+        var arm = _model.Library.Arm(options.Side);
+        var blender = _model.Library.Blender(options.Side);
+        var pose = _skeleton.FromValues(current);
+        var final = pose.Clone();
+        blender.Evaluate(plan.Weights, 1, final);
+        var reached = arm.WristInPelvisFrame(final);
+        var correction = options.Refine ? plan.TargetInPelvis - reached : NoError;
+        _active = new Active(instruction.ID, plan, options, pose, blender.Duration(plan.Weights), correction);
+        _lastPosture = [.. current];
+        return new MBoolResponse(true)
+        {
+            LogData =
+            [
+                string.Create(CultureInfo.InvariantCulture, $"Reach with the {options.Side} hand: blend (u, v) = ({plan.U:F4}, {plan.V:F4}), nearest table entry {plan.NearestDistance:F4} m away, predicted wrist error {(plan.TargetInPelvis - reached).Length:F4} m{(options.Refine ? " before refinement" : string.Empty)}."),
+            ],
+        };
+    }
+
+    /// <summary>Advances the reach by <paramref name="time"/> seconds.</summary>
+    /// <param name="time">The time step in seconds.</param>
+    /// <param name="simulationState">The incoming posture; joints the reach does not drive pass through unchanged.</param>
+    /// <returns>The posture with the spine, arm and hand of the reaching side set, and the events of this step.</returns>
+    [MSimulationEvent("start", "start")]
+    [MSimulationEvent("stroke_end", "stroke_end")]
+    [MSimulationEvent("end", "end")]
+    public override MSimulationResult DoStep(double time, MSimulationState simulationState)
+    {
+        var result = base.DoStep(time, simulationState);
+        var active = _active;
+        if (active is null || _model is null || _skeleton is null || simulationState?.Current?.PostureData is not { } incoming || incoming.Count < _skeleton.ValueCount)
+        {
+            return result;
+        }
+
+        result.Events = result.Events is null ? [] : [.. result.Events];
+        if (!active.Started)
+        {
+            active.Started = true;
+            result.Events.Add(new MSimulationEvent("start", mmiConstants.MSimulationEvent_Start, active.InstructionId));
+        }
+
+        active.Elapsed += Math.Max(0, time);
+        var pose = _skeleton.FromValues(incoming);
+        Compose(active, pose);
+        var values = new List<double>(incoming);
+        _skeleton.WriteValues(pose, values);
+        result.Posture = new MAvatarPostureValues(simulationState.Current.AvatarID, values);
+        _lastPosture = values;
+
+        if (!active.StrokeEnded && active.Elapsed >= active.Duration)
+        {
+            active.StrokeEnded = true;
+            result.Events.Add(new MSimulationEvent("stroke_end", mmiConstants.MSimulationEvent_Stroke_End, active.InstructionId));
+        }
+
+        if (active.StrokeEnded && !active.Ended && active.Elapsed >= active.Duration + active.Options.HoldDuration)
+        {
+            active.Ended = true;
+            result.Events.Add(new MSimulationEvent("end", mmiConstants.MSimulationEvent_End, active.InstructionId));
+        }
+
+        return result;
+    }
+
+    /// <summary>Says whether the instruction's target can be resolved and is within 0.1 m of the table, judged from the
+    /// last posture the MMU saw (or the avatar's zero posture before any).</summary>
+    /// <param name="instruction">The instruction.</param>
+    /// <returns>True, or false with the reason (and the distance) in LogData.</returns>
+    public override MBoolResponse CheckPrerequisites(MInstruction instruction)
+    {
+        if (_model is null || _skeleton is null)
+        {
+            return Failure("BlendReach is not initialised; call Initialize first.");
+        }
+
+        if (instruction is null)
+        {
+            return Failure("No instruction given.");
+        }
+
+        if (!TryReadOptions(instruction.Properties ?? [], out var options, out var error))
+        {
+            return Failure(error);
+        }
+
+        var posture = _lastPosture ?? _skeleton.ToValues(_skeleton.NewPose());
+        var plan = TryPlan(instruction, posture, options, out error);
+        return plan is null ? Failure(error) : new MBoolResponse(true)
+        {
+            LogData = [string.Create(CultureInfo.InvariantCulture, $"Target within reach: nearest table entry {plan.NearestDistance:F4} m away.")],
+        };
+    }
+
+    /// <summary>Stops the current reach; the next steps pass the posture through.</summary>
+    /// <param name="instructionID">The instruction to abort, or null for the current one.</param>
+    /// <returns>Success.</returns>
+    public override MBoolResponse Abort(string? instructionID = null)
+    {
+        if (instructionID is null || _active?.InstructionId == instructionID)
+        {
+            _active = null;
+        }
+
+        return new MBoolResponse(true);
+    }
+
+    private void Compose(Active active, Pose pose)
+    {
+        var s = _skeleton!;
+        var arm = _model!.Library.Arm(active.Plan.Side);
+        var blender = _model.Library.Blender(active.Plan.Side);
+        var phase = Math.Min(1, active.Elapsed / active.Duration);
+        var reach = pose.Clone();
+        blender.Evaluate(active.Plan.Weights, phase, reach);
+
+        if (active.Options.Refine && active.Correction.LengthSquared > 0)
+        {
+            // Fold the final error in gradually, so the correction is a small drift along the reach, not a jump.
+            var gp = new V3[s.Count];
+            var gr = new Q[s.Count];
+            s.Forward(reach, gp, gr);
+            var body = arm.BodyAxes(reach, out _);
+            var target = gp[arm.Wrist] + (body * (active.Correction * ReachSynthesizer.MinimumJerk(phase)));
+            arm.SolveIk(reach, target, arm.CurrentPole(gp), gp, gr);
+        }
+
+        var blendIn = active.Options.BlendInDuration <= 0 ? 1 : ReachSynthesizer.MinimumJerk(active.Elapsed / active.Options.BlendInDuration);
+        foreach (var j in arm.Driven)
+        {
+            pose.Rotation[j] = Q.Slerp(active.Start.Rotation[j], reach.Rotation[j], blendIn);
+            pose.Translation[j] = V3.Lerp(active.Start.Translation[j], reach.Translation[j], blendIn);
+        }
+    }
+
+    private ReachPlan? TryPlan(MInstruction instruction, List<double> posture, ReachOptions options, out string error)
+    {
+        if (!TryResolveTarget(instruction, out var world, out error))
+        {
+            return null;
+        }
+
+        var pose = _skeleton!.FromValues(posture);
+        var gp = new V3[_skeleton.Count];
+        var gr = new Q[_skeleton.Count];
+        _skeleton.Forward(pose, gp, gr);
+        var arm = _model!.Library.Arm(options.Side);
+        var body = arm.BodyAxes(pose, out _);
+        var local = body.Inverse * (world - gp[arm.Pelvis]);
+        var plan = _model.Plan(local, options.Side, options.Interpolate);
+        if (plan.NearestDistance > ReachModel.MaxTableDistance)
+        {
+            error = string.Create(CultureInfo.InvariantCulture, $"Target is not within reach: it is {plan.NearestDistance:F3} m from the nearest reachable point (limit {ReachModel.MaxTableDistance} m).");
+            return null;
+        }
+
+        error = string.Empty;
+        return plan;
+    }
+
+    private bool TryResolveTarget(MInstruction instruction, out V3 target, out string error)
+    {
+        var properties = instruction.Properties ?? [];
+        target = V3.Zero;
+        error = string.Empty;
+        if (properties.TryGetValue(TargetPositionProperty, out var text))
+        {
+            var parts = text.Split([',', ';', ' '], StringSplitOptions.RemoveEmptyEntries);
+            if (parts.Length != 3 || !parts.All(p => double.TryParse(p, NumberStyles.Float, CultureInfo.InvariantCulture, out _)))
+            {
+                error = $"{TargetPositionProperty} '{text}' is not \"x,y,z\".";
+                return false;
+            }
+
+            var v = parts.Select(p => double.Parse(p, NumberStyles.Float, CultureInfo.InvariantCulture)).ToArray();
+            target = new V3(v[0], v[1], v[2]);
+            return true;
+        }
+
+        var constraint = instruction.Constraints?.FirstOrDefault(c => c?.GeometryConstraint?.ParentToConstraint?.Position != null);
+        if (constraint?.GeometryConstraint is { } geometry)
+        {
+            var local = V3.From(geometry.ParentToConstraint.Position);
+            if (string.IsNullOrEmpty(geometry.ParentObjectID))
+            {
+                target = local;
+                return true;
+            }
+
+            var parent = SceneAccess?.GetSceneObjectByID(geometry.ParentObjectID)?.Transform;
+            if (parent?.Position is null)
+            {
+                error = $"The geometry constraint's parent object '{geometry.ParentObjectID}' is not in the scene.";
+                return false;
+            }
+
+            target = V3.From(parent.Position) + ((parent.Rotation is null ? Q.Identity : Q.From(parent.Rotation)) * local);
+            return true;
+        }
+
+        MSceneObject? sceneObject = null;
+        if (properties.TryGetValue(TargetIdProperty, out var id) && !string.IsNullOrEmpty(id))
+        {
+            sceneObject = SceneAccess?.GetSceneObjectByID(id);
+            if (sceneObject is null)
+            {
+                error = $"The target object with ID '{id}' is not in the scene.";
+                return false;
+            }
+        }
+        else if (properties.TryGetValue(GoalObjectNameProperty, out var name) && !string.IsNullOrEmpty(name))
+        {
+            sceneObject = SceneAccess?.GetSceneObjectByName(name);
+            if (sceneObject is null)
+            {
+                error = $"The target object named '{name}' is not in the scene.";
+                return false;
+            }
+        }
+
+        if (sceneObject?.Transform?.Position is { } position)
+        {
+            target = V3.From(position);
+            return true;
+        }
+
+        error = $"No target: give {TargetPositionProperty}, a geometry constraint, {TargetIdProperty} or {GoalObjectNameProperty}.";
+        return false;
+    }
+
+    private static bool TryReadOptions(Dictionary<string, string> properties, out ReachOptions options, out string error)
+    {
+        options = new ReachOptions();
+        error = string.Empty;
+        if (properties.TryGetValue("Hand", out var hand))
+        {
+            if (!Enum.TryParse<ReachSide>(hand, ignoreCase: true, out var side) || !Enum.IsDefined(side))
+            {
+                error = $"Hand '{hand}' is neither Left nor Right.";
+                return false;
+            }
+
+            options = options with { Side = side };
+        }
+
+        if (!ReadBool(properties, "Interpolate", true, out var interpolate, ref error)
+            || !ReadBool(properties, "Refine", false, out var refine, ref error)
+            || !ReadSeconds(properties, "BlendInDuration", DefaultBlendInDuration, out var blendIn, ref error)
+            || !ReadSeconds(properties, "HoldDuration", DefaultHoldDuration, out var hold, ref error))
+        {
+            return false;
+        }
+
+        options = options with { Interpolate = interpolate, Refine = refine, BlendInDuration = blendIn, HoldDuration = hold };
+        return true;
+    }
+
+    private static bool ReadBool(Dictionary<string, string> properties, string key, bool fallback, out bool value, ref string error)
+    {
+        value = fallback;
+        if (!properties.TryGetValue(key, out var text))
+        {
+            return true;
+        }
+
+        if (text is "1")
+        {
+            value = true;
+            return true;
+        }
+
+        if (text is "0")
+        {
+            value = false;
+            return true;
+        }
+
+        if (bool.TryParse(text, out value))
+        {
+            return true;
+        }
+
+        error = $"{key} '{text}' is not true or false.";
+        return false;
+    }
+
+    private static bool ReadSeconds(Dictionary<string, string> properties, string key, double fallback, out double value, ref string error)
+    {
+        value = fallback;
+        if (!properties.TryGetValue(key, out var text))
+        {
+            return true;
+        }
+
+        if (double.TryParse(text, NumberStyles.Float, CultureInfo.InvariantCulture, out value) && double.IsFinite(value) && value >= 0)
+        {
+            return true;
+        }
+
+        error = $"{key} '{text}' is not a non-negative number of seconds.";
+        return false;
+    }
+
+    private sealed record ReachOptions
+    {
+        public ReachSide Side { get; init; } = ReachSide.Right;
+
+        public bool Interpolate { get; init; } = true;
+
+        public bool Refine { get; init; }
+
+        public double BlendInDuration { get; init; } = DefaultBlendInDuration;
+
+        public double HoldDuration { get; init; } = DefaultHoldDuration;
+    }
+
+    private sealed class Active(string instructionId, ReachPlan plan, ReachOptions options, Pose start, double duration, V3 correction)
+    {
+        public string InstructionId { get; } = instructionId;
+
+        public ReachPlan Plan { get; } = plan;
+
+        public ReachOptions Options { get; } = options;
+
+        public Pose Start { get; } = start;
+
+        public double Duration { get; } = Math.Max(duration, 1e-3);
+
+        public V3 Correction { get; } = correction;
+
+        public double Elapsed { get; set; }
+
+        public bool Started { get; set; }
+
+        public bool StrokeEnded { get; set; }
+
+        public bool Ended { get; set; }
+    }
+}

@@ -1,0 +1,116 @@
+using MMUs.BlendReach.Kinematics;
+
+namespace MMUs.BlendReach.Synthesis;
+
+/// <summary>Synthesises natural right-arm reaches on the intermediate skeleton, standing in for motion capture: the
+/// wrist follows a minimum-jerk path (Flash &amp; Hogan 1985) from the rest pose to the reach point, the arm is solved
+/// with analytic two-bone IK with the elbow swivelled down, out and back, the shoulder lifts and protracts a little, and
+/// the torso turns and leans in proportion to the progress of the reach.</summary>
+internal sealed class ReachSynthesizer
+{
+    public const double FrameRate = 30;
+
+    private readonly SkeletonModel _skeleton;
+    private readonly ArmChain _arm;
+    private readonly V3[] _gp;
+    private readonly Q[] _gr;
+
+    public ReachSynthesizer(SkeletonModel skeleton)
+    {
+        _skeleton = skeleton;
+        _arm = new ArmChain(skeleton, ReachSide.Right);
+        _gp = new V3[skeleton.Count];
+        _gr = new Q[skeleton.Count];
+    }
+
+    /// <summary>Minimum-jerk progress 10τ³ − 15τ⁴ + 6τ⁵: zero velocity and acceleration at both ends.</summary>
+    public static double MinimumJerk(double tau)
+    {
+        tau = Math.Clamp(tau, 0, 1);
+        return tau * tau * tau * (10 + (tau * ((6 * tau) - 15)));
+    }
+
+    /// <summary>The frames of one clip at <see cref="FrameRate"/>, both ends included.</summary>
+    public List<Pose> Synthesize(ReachClipSpec spec)
+    {
+        var count = (int)Math.Round(spec.DurationSeconds * FrameRate) + 1;
+        var armLength = _arm.UpperLength + _arm.LowerLength;
+        var shoulder0 = _skeleton.ZeroGlobalPosition[_arm.Shoulder];
+        var rest = shoulder0 + (new V3(0.05, -0.965, 0.07) * armLength);
+        var az = spec.AzimuthDegrees * Math.PI / 180;
+        var el = spec.ElevationDegrees * Math.PI / 180;
+        var direction = new V3(Math.Sin(az) * Math.Cos(el), Math.Sin(el), Math.Cos(az) * Math.Cos(el));
+        var goal = spec.IsIdle ? rest : shoulder0 + (direction * (spec.ReachFraction * armLength));
+
+        // Bow the path away from the body so reaches across and behind do not cut through the hip.
+        var outward = new V3(1, 0.2, spec.AzimuthDegrees > 100 ? -0.3 : 0.2).Normalized();
+        var frames = new List<Pose>(count);
+        for (var f = 0; f < count; f++)
+        {
+            var s = spec.IsIdle ? 0 : MinimumJerk(f / (double)(count - 1));
+            var pose = _skeleton.NewPose();
+            ApplyTorso(pose, spec, s);
+            ApplyShoulder(pose, spec, s);
+            var wrist = V3.Lerp(rest, goal, s) + (outward * (0.06 * Math.Sin(Math.PI * s) * (spec.IsIdle ? 0 : 1)));
+            _arm.SolveIk(pose, wrist, Pole(spec, s), _gp, _gr);
+
+            // A slight wrist extension as the hand approaches, as when preparing to grasp.
+            _skeleton.Forward(pose, _gp, _gr);
+            var wristFrame = _gr[_arm.Elbow] * _skeleton.OffsetRotation[_arm.Wrist];
+            var hinge = _gr[_arm.Shoulder] * _arm.HingeInUpperArm;
+            var extension = Q.AxisAngle(hinge, -0.25 * s);
+            pose.Rotation[_arm.Wrist] = _skeleton.LocalFromGlobal(_arm.Wrist, _gr[_arm.Elbow], extension * wristFrame);
+            frames.Add(pose);
+        }
+
+        return frames;
+    }
+
+    private static V3 Pole(ReachClipSpec spec, double s)
+    {
+        // The elbow hangs down and slightly back at rest; for high reaches it swings outwards.
+        var up = Math.Max(0, spec.ElevationDegrees) / 48.0 * s;
+        return new V3(0.35 + (0.5 * up), -1 + (0.3 * up), -0.35).Normalized();
+    }
+
+    private void ApplyTorso(Pose pose, ReachClipSpec spec, double s)
+    {
+        // Turn (about up), lean (about right) and side lean (about forward) in the body frame, spread over the three
+        // spine joints in the proportions of their mobility; each joint takes its share of the cumulative rotation.
+        const double toRad = Math.PI / 180;
+        var total = Q.AxisAngle(V3.UnitY, spec.TwistDegrees * toRad * s)
+            * Q.AxisAngle(V3.UnitX, spec.LeanDegrees * toRad * s)
+            * Q.AxisAngle(V3.UnitZ, -spec.SideLeanDegrees * toRad * s);
+        var shares = new[] { 0.25, 0.6, 1.0 };
+        var spine = _arm.Spine;
+        _skeleton.Forward(pose, _gp, _gr);
+        var parentGlobal = _gr[_skeleton.Parent[spine[0]]];
+        for (var k = 0; k < spine.Length; k++)
+        {
+            var j = spine[k];
+            var delta = Q.Slerp(Q.Identity, total, shares[k]);
+            var global = delta * _skeleton.ZeroGlobalRotation[j];
+            pose.Rotation[j] = _skeleton.LocalFromGlobal(j, parentGlobal, global);
+            parentGlobal = parentGlobal * _skeleton.OffsetRotation[j] * pose.Rotation[j];
+        }
+    }
+
+    private void ApplyShoulder(Pose pose, ReachClipSpec spec, double s)
+    {
+        // Shoulder girdle: elevation for high reaches, protraction for reaches in front; a centimetre or two.
+        if (spec.IsIdle)
+        {
+            return;
+        }
+
+        var up = 0.02 * Math.Max(0, spec.ElevationDegrees / 48.0) * s;
+        var forward = 0.015 * Math.Max(0, Math.Cos(spec.AzimuthDegrees * Math.PI / 180)) * s;
+        var back = 0.01 * Math.Max(0, -Math.Cos(spec.AzimuthDegrees * Math.PI / 180)) * s;
+        _skeleton.Forward(pose, _gp, _gr);
+        var shoulder = _arm.Shoulder;
+        var parentGlobal = _gr[_skeleton.Parent[shoulder]];
+        var bodyDelta = parentGlobal * _skeleton.ZeroGlobalRotation[_skeleton.Parent[shoulder]].Inverse;
+        var world = bodyDelta * new V3(0, up, forward - back);
+        pose.Translation[shoulder] = (parentGlobal * _skeleton.OffsetRotation[shoulder]).Inverse * world;
+    }
+}

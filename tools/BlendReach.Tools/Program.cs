@@ -1,0 +1,120 @@
+using System.Diagnostics;
+using MMICSharp.Common;
+using MMICSharp.Skeleton.Bvh;
+using MMUs.BlendReach;
+using MMUs.BlendReach.Blending;
+using MMUs.BlendReach.Kinematics;
+using MMUs.BlendReach.Synthesis;
+
+namespace BlendReach.Tools;
+
+internal static class Program
+{
+    private const string Usage = """
+        BlendReach developer commands (run from the repository root):
+          clips   [--out src/MMUs/BlendReach/Clips]           synthesise the source reach clips as BVH + blend-space.json
+          table   [--clips DIR] [--out FILE]                   rebuild the lookup table CSV (default: the MMU's Data/reach-table.csv)
+          picture [--clips DIR] [--out docs/images/reach-table.png]  draw the table's points around the avatar
+        """;
+
+    public static int Main(string[] args)
+    {
+        if (args.Length == 0)
+        {
+            Console.Error.WriteLine(Usage);
+            return 2;
+        }
+
+        string Option(string name, string fallback)
+        {
+            var i = Array.IndexOf(args, name);
+            return i >= 0 && i + 1 < args.Length ? args[i + 1] : fallback;
+        }
+
+        var mmuFolder = Path.Combine("src", "MMUs", "BlendReach");
+        var clips = Option("--clips", Path.Combine(mmuFolder, "Clips"));
+        var watch = Stopwatch.StartNew();
+        switch (args[0])
+        {
+            case "clips":
+                WriteClips(Option("--out", clips));
+                break;
+            case "table":
+                var output = Option("--out", Path.Combine(mmuFolder, "Data", ReachTableBuilder.DefaultFileName));
+                ReachTableBuilder.BuildFromClips(clips, output);
+                Console.WriteLine($"Wrote {output}");
+                break;
+            case "stats":
+                Stats(clips);
+                break;
+            case "picture":
+                ReachPicture.Render(clips, Option("--out", Path.Combine("docs", "images", "reach-table.png")));
+                break;
+            default:
+                Console.Error.WriteLine(Usage);
+                return 2;
+        }
+
+        Console.WriteLine($"{args[0]}: {watch.Elapsed.TotalSeconds:F2} s");
+        return 0;
+    }
+
+    private static void Stats(string clips)
+    {
+        var library = ClipLibrary.Load(clips, DefaultAvatar.Create());
+        var pose = library.Skeleton.NewPose();
+        foreach (var clip in library.Right)
+        {
+            var w = new double[library.Space.Count];
+            w[library.Right.ToList().IndexOf(clip)] = 1;
+            library.RightBlender.Evaluate(w, 1, pose);
+            var p = library.RightArm.WristInPelvisFrame(pose);
+            Console.WriteLine($"{clip.Name,-14} ({clip.BlendX:F3},{clip.BlendY:F3}) wrist {p.X:F3} {p.Y:F3} {p.Z:F3}  {clip.Duration:F2}s");
+        }
+
+        var table = MMUs.BlendReach.Table.ReachTable.Build(library, ReachSide.Right);
+        double sum = 0, max = 0;
+        for (var i = 0; i < 100; i++)
+        {
+            for (var j = 0; j < 100; j++)
+            {
+                var d = Math.Max(V3.Distance(table.At(i, j), table.At(i + 1, j)), V3.Distance(table.At(i, j), table.At(i, j + 1)));
+                sum += d;
+                max = Math.Max(max, d);
+            }
+        }
+
+        Console.WriteLine($"grid step: mean {sum / 10000 * 1000:F1} mm, max {max * 1000:F1} mm");
+    }
+
+    private static void WriteClips(string folder)
+    {
+        Directory.CreateDirectory(folder);
+        var avatar = DefaultAvatar.Create();
+        var skeleton = new SkeletonModel(avatar);
+        var synthesizer = new ReachSynthesizer(skeleton);
+        var manifest = new BlendSpaceManifest();
+        foreach (var spec in ReachClipSpec.Defaults)
+        {
+            var frames = synthesizer.Synthesize(spec);
+            var postures = frames.Select(f => new MMIStandard.MAvatarPostureValues(avatar.AvatarID, skeleton.ToValues(f))).ToList();
+            var document = BvhSkeletonConverter.FromPostures(avatar, postures, 1 / ReachSynthesizer.FrameRate);
+
+            // Micro-degree and 10 nm resolution is far below what the table can tell apart and halves the files.
+            foreach (var frame in document.Frames)
+            {
+                for (var c = 0; c < frame.Length; c++)
+                {
+                    frame[c] = Math.Round(frame[c], 6);
+                }
+            }
+
+            var file = spec.Name + ".bvh";
+            BvhWriter.WriteFile(document, Path.Combine(folder, file));
+            manifest.Clips.Add(new BlendSpaceManifest.ClipEntry { Name = spec.Name, File = file, X = spec.BlendX, Y = spec.BlendY });
+            Console.WriteLine($"{file}: {frames.Count} frames");
+        }
+
+        manifest.Write(Path.Combine(folder, BlendSpaceManifest.FileName));
+    }
+}
