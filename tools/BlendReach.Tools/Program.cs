@@ -72,6 +72,31 @@ internal static class Program
             Console.WriteLine($"{clip.Name,-14} ({clip.BlendX:F3},{clip.BlendY:F3}) wrist {p.X:F3} {p.Y:F3} {p.Z:F3}  {clip.Duration:F2}s");
         }
 
+        var gp = new V3[library.Skeleton.Count];
+        var a = new Q[library.Skeleton.Count];
+        var b = new Q[library.Skeleton.Count];
+        foreach (var clip in library.Right.Concat(library.Left))
+        {
+            var worst = (Turn: 0.0, Joint: "", Frame: 0);
+            library.Skeleton.Forward(clip.Frames[0], gp, a);
+            for (var f = 1; f < clip.Frames.Count; f++)
+            {
+                library.Skeleton.Forward(clip.Frames[f], gp, b);
+                for (var j = 0; j < library.Skeleton.Count; j++)
+                {
+                    var t = Q.Angle(a[j], b[j]) * 180 / Math.PI;
+                    if (t > worst.Turn)
+                    {
+                        worst = (t, library.Skeleton.Ids[j], f);
+                    }
+                }
+
+                (a, b) = (b, a);
+            }
+
+            Console.WriteLine($"{clip.Name,-14} max turn {worst.Turn:F2} deg at {worst.Joint} frame {worst.Frame}");
+        }
+
         var table = MMUs.BlendReach.Table.ReachTable.Build(library, ReachSide.Right);
         double sum = 0, max = 0;
         for (var i = 0; i < 100; i++)
@@ -94,9 +119,9 @@ internal static class Program
         var skeleton = new SkeletonModel(avatar);
         var synthesizer = new ReachSynthesizer(skeleton);
         var manifest = new BlendSpaceManifest();
-        foreach (var spec in ReachClipSpec.Defaults)
+        foreach (var defaults in ReachClipSpec.Defaults)
         {
-            var frames = synthesizer.Synthesize(spec);
+            var (frames, spec) = synthesizer.SynthesizePaced(defaults);
             var postures = frames.Select(f => new MMIStandard.MAvatarPostureValues(avatar.AvatarID, skeleton.ToValues(f))).ToList();
             var document = BvhSkeletonConverter.FromPostures(avatar, postures, 1 / ReachSynthesizer.FrameRate);
 
@@ -112,7 +137,7 @@ internal static class Program
             var file = spec.Name + ".bvh";
             BvhWriter.WriteFile(document, Path.Combine(folder, file));
             manifest.Clips.Add(new BlendSpaceManifest.ClipEntry { Name = spec.Name, File = file, X = spec.BlendX, Y = spec.BlendY });
-            Console.WriteLine($"{file}: {frames.Count} frames");
+            Console.WriteLine($"{file}: {frames.Count} frames, {spec.DurationSeconds:F2} s, max turn {synthesizer.MaxTurnDegrees(frames):F1} deg/frame");
         }
 
         manifest.Write(Path.Combine(folder, BlendSpaceManifest.FileName));

@@ -48,6 +48,9 @@ public sealed class BlendReachMMU : MMUBase
         MotionType = "Pose/Reach";
     }
 
+    /// <summary>The clips and tables of the current avatar (tests and benchmark).</summary>
+    internal ReachModel? Model => _model;
+
     /// <summary>How the table was obtained at the last <see cref="Initialize"/> ("shipped" or "rebuilt") and how long it took.</summary>
     public string TableReport => _model is null ? "not initialised" : $"{_model.TableSource} in {_model.TableTime.TotalMilliseconds:F1} ms";
 
@@ -144,7 +147,15 @@ public sealed class BlendReachMMU : MMUBase
         blender.Evaluate(plan.Weights, 1, final);
         var reached = arm.WristInPelvisFrame(final);
         var correction = options.Refine ? plan.TargetInPelvis - reached : NoError;
-        _active = new Active(instruction.ID, plan, options, pose, blender.Duration(plan.Weights), correction);
+
+        // Blending in from a posture far from the reach's start (a T-pose, say) must not whip the arm round: stretch
+        // the blend-in so its minimum-jerk peak (1.875 × the mean speed) stays within the clips' speed limit.
+        var start = pose.Clone();
+        blender.Evaluate(plan.Weights, 0, start);
+        var gap = arm.Driven.Max(j => Q.Angle(pose.Rotation[j], start.Rotation[j])) * 180 / Math.PI;
+        options = options with { BlendInDuration = Math.Max(options.BlendInDuration, 1.875 * gap / ClipBlender.MaxAngularSpeed) };
+        var duration = Math.Max(blender.Duration(plan.Weights), options.BlendInDuration);
+        _active = new Active(instruction.ID, plan, options, pose, duration, correction);
         _lastPosture = [.. current];
         return new MBoolResponse(true)
         {

@@ -78,7 +78,10 @@ internal sealed class ReachModel
         var sb = b.Skeleton;
         foreach (var (ia, ib) in a.ChainToWrist.Zip(b.ChainToWrist))
         {
-            if (V3.Distance(sa.Offset[ia], sb.Offset[ib]) > 1e-9 || Q.Angle(sa.OffsetRotation[ia], sb.OffsetRotation[ib]) > 1e-9)
+            // Q.Angle goes through acos, whose rounding near 1 is ~1e-8 rad; compare the components instead.
+            var qa = sa.OffsetRotation[ia];
+            var qb = sb.OffsetRotation[ib];
+            if (V3.Distance(sa.Offset[ia], sb.Offset[ib]) > 1e-9 || Math.Abs(Math.Abs(Q.Dot(qa, qb)) - 1) > 1e-12)
             {
                 return false;
             }

@@ -30,6 +30,12 @@ public sealed class BlendSpace
     private readonly double[] _r;
     private readonly double[] _a;
 
+    // Per ordered pair (i, j): the band's direction p_ij divided by |p_ij|², and for the polar variant the mean
+    // magnitude, so a query costs a few multiplications per pair.
+    private readonly double[] _bandX;
+    private readonly double[] _bandY;
+    private readonly double[] _mean;
+
     /// <summary>Creates a blend space.</summary>
     /// <param name="positions">The clip positions (at least two, all distinct).</param>
     /// <param name="mode">The interpolation.</param>
@@ -65,6 +71,38 @@ public sealed class BlendSpace
         {
             throw new ArgumentException("A freeform directional blend space needs a clip at the origin.", nameof(positions));
         }
+
+        _bandX = new double[Count * Count];
+        _bandY = new double[Count * Count];
+        _mean = new double[Count * Count];
+        for (var i = 0; i < Count; i++)
+        {
+            for (var j = 0; j < Count; j++)
+            {
+                if (i == j)
+                {
+                    continue;
+                }
+
+                double bx, by;
+                var mean = (_r[i] + _r[j]) / 2;
+                if (mode == BlendSpaceMode.FreeformCartesian)
+                {
+                    bx = _x[j] - _x[i];
+                    by = _y[j] - _y[i];
+                }
+                else
+                {
+                    bx = (_r[j] - _r[i]) / mean;
+                    by = _r[i] > 1e-12 && _r[j] > 1e-12 ? Wrap(_a[j] - _a[i]) * angularWeight : 0;
+                }
+
+                var n = (bx * bx) + (by * by);
+                _bandX[(i * Count) + j] = bx / n;
+                _bandY[(i * Count) + j] = by / n;
+                _mean[(i * Count) + j] = mean;
+            }
+        }
     }
 
     /// <summary>The interpolation.</summary>
@@ -94,16 +132,37 @@ public sealed class BlendSpace
 
         var pr = Math.Sqrt((x * x) + (y * y));
         var pa = Math.Atan2(y, x);
+        var cartesian = Mode == BlendSpaceMode.FreeformCartesian;
         var sum = 0.0;
         for (var i = 0; i < Count; i++)
         {
             var h = 1.0;
+            double ipx, ipy = 0;
+            if (cartesian)
+            {
+                ipx = x - _x[i];
+                ipy = y - _y[i];
+            }
+            else
+            {
+                ipx = pr - _r[i];
+                if (_r[i] > 1e-12 && pr > 1e-12)
+                {
+                    ipy = Wrap(pa - _a[i]) * AngularWeight;
+                }
+            }
+
+            var row = i * Count;
             for (var j = 0; j < Count && h > 0; j++)
             {
-                if (j != i)
+                if (j == i)
                 {
-                    h = Math.Min(h, Mode == BlendSpaceMode.FreeformCartesian ? CartesianBand(i, j, x, y) : PolarBand(i, j, pr, pa));
+                    continue;
                 }
+
+                var k = row + j;
+                var px = cartesian ? ipx : ipx / _mean[k];
+                h = Math.Min(h, 1 - ((_bandX[k] * px) + (_bandY[k] * ipy)));
             }
 
             h = Math.Max(0, h);
@@ -146,32 +205,6 @@ public sealed class BlendSpace
         var w = new double[Count];
         Weights(x, y, w);
         return w;
-    }
-
-    private double CartesianBand(int i, int j, double x, double y)
-    {
-        var ijx = _x[j] - _x[i];
-        var ijy = _y[j] - _y[i];
-        var ipx = x - _x[i];
-        var ipy = y - _y[i];
-        return 1 - (((ijx * ipx) + (ijy * ipy)) / ((ijx * ijx) + (ijy * ijy)));
-    }
-
-    private double PolarBand(int i, int j, double pr, double pa)
-    {
-        var ri = _r[i];
-        var rj = _r[j];
-        var mean = (ri + rj) / 2;
-        var ijr = (rj - ri) / mean;
-        var ipr = (pr - ri) / mean;
-        double ija = 0, ipa = 0;
-        if (ri > 1e-12 && rj > 1e-12)
-        {
-            ija = Wrap(_a[j] - _a[i]) * AngularWeight;
-            ipa = pr > 1e-12 ? Wrap(pa - _a[i]) * AngularWeight : 0;
-        }
-
-        return 1 - (((ijr * ipr) + (ija * ipa)) / ((ijr * ijr) + (ija * ija)));
     }
 
     private static double Wrap(double angle)

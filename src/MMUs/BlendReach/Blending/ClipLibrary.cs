@@ -75,11 +75,37 @@ internal sealed class ClipLibrary
         Left = left;
         RightArm = new ArmChain(skeleton, ReachSide.Right);
         LeftArm = new ArmChain(skeleton, ReachSide.Left);
+        foreach (var clip in right.Concat(left))
+        {
+            clip.PeakAngularSpeed = PeakSpeed(skeleton, clip);
+        }
+
         RightBlender = new ClipBlender(right, RightArm.Driven);
         LeftBlender = new ClipBlender(left, LeftArm.Driven);
     }
 
     public SkeletonModel Skeleton { get; }
+
+    private static double PeakSpeed(SkeletonModel skeleton, ReachClip clip)
+    {
+        var a = new Q[skeleton.Count];
+        var b = new Q[skeleton.Count];
+        var gp = new V3[skeleton.Count];
+        var max = 0.0;
+        skeleton.Forward(clip.Frames[0], gp, a);
+        for (var f = 1; f < clip.Frames.Count; f++)
+        {
+            skeleton.Forward(clip.Frames[f], gp, b);
+            for (var j = 0; j < skeleton.Count; j++)
+            {
+                max = Math.Max(max, Q.Angle(a[j], b[j]));
+            }
+
+            (a, b) = (b, a);
+        }
+
+        return max * 180 / Math.PI / clip.FrameTime;
+    }
 
     public BlendSpace Space { get; }
 

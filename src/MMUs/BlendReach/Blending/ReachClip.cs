@@ -29,6 +29,9 @@ internal sealed class ReachClip
 
     public double BlendX { get; }
 
+    /// <summary>The fastest any joint's global rotation turns in this clip, degrees per second (set by the library).</summary>
+    public double PeakAngularSpeed { get; set; }
+
     public double BlendY { get; }
 
     /// <summary>Frame index and fraction for normalised time <paramref name="t"/> in [0, 1].</summary>
@@ -81,7 +84,7 @@ internal sealed class ClipBlender
                 var f = frame[c];
                 var a = frames[f];
                 var b = frames[Math.Min(f + 1, frames.Count - 1)];
-                var cq = fraction[c] == 0 ? a.Rotation[j] : Q.Slerp(a.Rotation[j], b.Rotation[j], fraction[c]);
+                var cq = fraction[c] == 0 ? a.Rotation[j] : fraction[c] == 1 ? b.Rotation[j] : Q.Slerp(a.Rotation[j], b.Rotation[j], fraction[c]);
                 var ct = V3.Lerp(a.Translation[j], b.Translation[j], fraction[c]);
                 acc += w;
                 q = acc == w ? cq : Q.Slerp(q, cq, w / acc);
@@ -93,15 +96,22 @@ internal sealed class ClipBlender
         }
     }
 
-    /// <summary>Duration of the blend: the weighted mean of the clip durations.</summary>
+    /// <summary>Fastest joint rotation a blend may ask for, degrees per second (10° per frame at 30 Hz, with margin).</summary>
+    public const double MaxAngularSpeed = 250;
+
+    /// <summary>Duration of the blend: the weighted mean of the clip durations, as in Unity's blend trees, lengthened
+    /// where that would play a clip's share faster than <see cref="MaxAngularSpeed"/>. Playing every clip at a common
+    /// normalised time compresses the long clips of a blend (the big reaches up and behind), and their peak speed with them.</summary>
     public double Duration(ReadOnlySpan<double> weights)
     {
-        var d = 0.0;
+        var mean = 0.0;
+        var paced = 0.0;
         for (var c = 0; c < _clips.Count; c++)
         {
-            d += weights[c] * _clips[c].Duration;
+            mean += weights[c] * _clips[c].Duration;
+            paced += weights[c] * _clips[c].Duration * _clips[c].PeakAngularSpeed / MaxAngularSpeed;
         }
 
-        return d;
+        return Math.Max(mean, paced);
     }
 }

@@ -30,6 +30,48 @@ internal sealed class ReachSynthesizer
         return tau * tau * tau * (10 + (tau * ((6 * tau) - 15)));
     }
 
+    /// <summary>Like <see cref="Synthesize"/>, but lengthens the motion until no joint turns more than
+    /// <paramref name="maxDegreesPerFrame"/> between two frames: large reaches take longer, as they do for people.</summary>
+    public (List<Pose> Frames, ReachClipSpec Spec) SynthesizePaced(ReachClipSpec spec, double maxDegreesPerFrame = 8)
+    {
+        var frames = Synthesize(spec);
+        for (var attempt = 0; attempt < 5; attempt++)
+        {
+            var turn = MaxTurnDegrees(frames);
+            if (turn <= maxDegreesPerFrame)
+            {
+                break;
+            }
+
+            spec = spec with { DurationSeconds = Math.Round(spec.DurationSeconds * turn / maxDegreesPerFrame * 1.02, 2) };
+            frames = Synthesize(spec);
+        }
+
+        return (frames, spec);
+    }
+
+    /// <summary>The largest change of any joint's global rotation between two consecutive frames, in degrees.</summary>
+    public double MaxTurnDegrees(IReadOnlyList<Pose> frames)
+    {
+        var a = new Q[_skeleton.Count];
+        var b = new Q[_skeleton.Count];
+        var gp = new V3[_skeleton.Count];
+        var max = 0.0;
+        _skeleton.Forward(frames[0], gp, a);
+        for (var f = 1; f < frames.Count; f++)
+        {
+            _skeleton.Forward(frames[f], gp, b);
+            for (var j = 0; j < _skeleton.Count; j++)
+            {
+                max = Math.Max(max, Q.Angle(a[j], b[j]) * 180 / Math.PI);
+            }
+
+            (a, b) = (b, a);
+        }
+
+        return max;
+    }
+
     /// <summary>The frames of one clip at <see cref="FrameRate"/>, both ends included.</summary>
     public List<Pose> Synthesize(ReachClipSpec spec)
     {
@@ -44,6 +86,22 @@ internal sealed class ReachSynthesizer
 
         // Bow the path away from the body so reaches across and behind do not cut through the hip.
         var outward = new V3(1, 0.2, spec.AzimuthDegrees > 100 ? -0.3 : 0.2).Normalized();
+        // The elbow's swivel is measured from a reference carried along with the arm direction (parallel transport from
+        // one base direction), which is smooth everywhere except straight across the back, where a right arm never
+        // points; the swivel angle is interpolated between the natural elbow directions at the start and the end.
+        // A fixed pole instead flips the swivel, and twists the forearm by tens of degrees in a frame, when the arm
+        // sweeps past the pole.
+        var swivelStart = SwivelAngle(rest - shoulder0, Pole(spec, 0));
+        var swivelEnd = SwivelAngle(goal - shoulder0, Pole(spec, 1));
+        if (swivelEnd - swivelStart > Math.PI)
+        {
+            swivelEnd -= 2 * Math.PI;
+        }
+        else if (swivelEnd - swivelStart < -Math.PI)
+        {
+            swivelEnd += 2 * Math.PI;
+        }
+
         var frames = new List<Pose>(count);
         for (var f = 0; f < count; f++)
         {
@@ -52,7 +110,10 @@ internal sealed class ReachSynthesizer
             ApplyTorso(pose, spec, s);
             ApplyShoulder(pose, spec, s);
             var wrist = V3.Lerp(rest, goal, s) + (outward * (0.06 * Math.Sin(Math.PI * s) * (spec.IsIdle ? 0 : 1)));
-            _arm.SolveIk(pose, wrist, Pole(spec, s), _gp, _gr);
+            _skeleton.Forward(pose, _gp, _gr);
+            var u = (wrist - _gp[_arm.Shoulder]).Normalized();
+            var pole = Q.AxisAngle(u, swivelStart + ((swivelEnd - swivelStart) * s)) * ReferencePole(u);
+            _arm.SolveIk(pose, wrist, pole, _gp, _gr);
 
             // A slight wrist extension as the hand approaches, as when preparing to grasp.
             _skeleton.Forward(pose, _gp, _gr);
@@ -64,6 +125,25 @@ internal sealed class ReachSynthesizer
         }
 
         return frames;
+    }
+
+    private static readonly V3 SwivelBase = new V3(1, 0.2, 0.6).Normalized();
+    private static readonly V3 SwivelBasePole = Orthogonal(new V3(0, -1, -0.3), SwivelBase);
+
+    private static V3 Orthogonal(V3 v, V3 axis)
+    {
+        var a = axis.Normalized();
+        return (v - (a * V3.Dot(v, a))).Normalized();
+    }
+
+    private static V3 ReferencePole(V3 armDirection) => Q.FromTo(SwivelBase, armDirection) * SwivelBasePole;
+
+    private static double SwivelAngle(V3 armDirection, V3 pole)
+    {
+        var u = armDirection.Normalized();
+        var r = ReferencePole(u);
+        var p = Orthogonal(pole, u);
+        return Math.Atan2(V3.Dot(V3.Cross(r, p), u), V3.Dot(r, p));
     }
 
     private static V3 Pole(ReachClipSpec spec, double s)

@@ -9,6 +9,10 @@ internal sealed class KdTree
     private readonly V3[] _points;
     private readonly int[] _order;
     private readonly int[] _axis;
+    private readonly double[] _x;
+    private readonly double[] _y;
+    private readonly double[] _z;
+    private readonly double[] _split;
 
     public KdTree(IReadOnlyList<V3> points)
     {
@@ -16,6 +20,20 @@ internal sealed class KdTree
         _order = Enumerable.Range(0, _points.Length).ToArray();
         _axis = new int[_points.Length];
         Build(0, _points.Length, 0);
+
+        // Flat copies in tree order: the search touches only these arrays, no indirection.
+        _x = new double[_points.Length];
+        _y = new double[_points.Length];
+        _z = new double[_points.Length];
+        _split = new double[_points.Length];
+        for (var k = 0; k < _points.Length; k++)
+        {
+            var p = _points[_order[k]];
+            _x[k] = p.X;
+            _y[k] = p.Y;
+            _z[k] = p.Z;
+            _split[k] = p[_axis[k]];
+        }
     }
 
     public int Count => _points.Length;
@@ -77,37 +95,40 @@ internal sealed class KdTree
 
     private void Search(int lo, int hi, V3 q, ref int best, ref double bestSq)
     {
-        if (hi <= lo)
+        while (hi > lo)
         {
-            return;
-        }
-
-        var mid = (lo + hi) / 2;
-        var index = _order[mid];
-        var p = _points[index];
-        var d = (p - q).LengthSquared;
-        if (d < bestSq || (d == bestSq && index < best))
-        {
-            bestSq = d;
-            best = index;
-        }
-
-        var axis = _axis[mid];
-        var diff = q[axis] - p[axis];
-        if (diff < 0)
-        {
-            Search(lo, mid, q, ref best, ref bestSq);
-            if (diff * diff <= bestSq)
+            var mid = (lo + hi) >> 1;
+            var dx = _x[mid] - q.X;
+            var dy = _y[mid] - q.Y;
+            var dz = _z[mid] - q.Z;
+            var d = (dx * dx) + (dy * dy) + (dz * dz);
+            var index = _order[mid];
+            if (d < bestSq || (d == bestSq && index < best))
             {
-                Search(mid + 1, hi, q, ref best, ref bestSq);
+                bestSq = d;
+                best = index;
             }
-        }
-        else
-        {
-            Search(mid + 1, hi, q, ref best, ref bestSq);
-            if (diff * diff <= bestSq)
+
+            var diff = _axis[mid] switch { 0 => q.X, 1 => q.Y, _ => q.Z } - _split[mid];
+            if (diff < 0)
             {
                 Search(lo, mid, q, ref best, ref bestSq);
+                if (diff * diff > bestSq)
+                {
+                    return;
+                }
+
+                lo = mid + 1;
+            }
+            else
+            {
+                Search(mid + 1, hi, q, ref best, ref bestSq);
+                if (diff * diff > bestSq)
+                {
+                    return;
+                }
+
+                hi = mid;
             }
         }
     }
