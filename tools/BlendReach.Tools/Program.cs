@@ -44,6 +44,10 @@ internal static class Program
                 ReachTableBuilder.BuildFromClips(clips, output);
                 Console.WriteLine($"Wrote {output}");
                 break;
+            case "describe":
+                // Prints what the MMU's attributes say, to compare with the hand-written description.json.
+                Console.Write(MMICSharp.Manifests.Manifest.Write(MMICSharp.Common.Attributes.MMUDescriptionGenerator.FromType(typeof(BlendReachMMU), "BlendReach.dll")));
+                return 0;
             case "stats":
                 Stats(clips);
                 break;

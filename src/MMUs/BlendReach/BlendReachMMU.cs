@@ -128,6 +128,7 @@ public sealed class BlendReachMMU : MMUBase
             return Failure($"AssignInstruction needs the current posture ({_skeleton.ValueCount} values).");
         }
 
+        _lastPosture = [.. current];
         var properties = instruction.Properties ?? [];
         if (!TryReadOptions(properties, out var options, out var error))
         {
@@ -156,7 +157,6 @@ public sealed class BlendReachMMU : MMUBase
         options = options with { BlendInDuration = Math.Max(options.BlendInDuration, 1.875 * gap / ClipBlender.MaxAngularSpeed) };
         var duration = Math.Max(blender.Duration(plan.Weights), options.BlendInDuration);
         _active = new Active(instruction.ID, plan, options, pose, duration, correction);
-        _lastPosture = [.. current];
         return new MBoolResponse(true)
         {
             LogData =

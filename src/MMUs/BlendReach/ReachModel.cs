@@ -78,10 +78,11 @@ internal sealed class ReachModel
         var sb = b.Skeleton;
         foreach (var (ia, ib) in a.ChainToWrist.Zip(b.ChainToWrist))
         {
-            // Q.Angle goes through acos, whose rounding near 1 is ~1e-8 rad; compare the components instead.
+            // Component-wise: MOSIM's offset rotations are not exactly unit length, so angle formulas blur the comparison.
             var qa = sa.OffsetRotation[ia];
             var qb = sb.OffsetRotation[ib];
-            if (V3.Distance(sa.Offset[ia], sb.Offset[ib]) > 1e-9 || Math.Abs(Math.Abs(Q.Dot(qa, qb)) - 1) > 1e-12)
+            var same = Math.Abs(qa.X - qb.X) < 1e-12 && Math.Abs(qa.Y - qb.Y) < 1e-12 && Math.Abs(qa.Z - qb.Z) < 1e-12 && Math.Abs(qa.W - qb.W) < 1e-12;
+            if (V3.Distance(sa.Offset[ia], sb.Offset[ib]) > 1e-9 || !same)
             {
                 return false;
             }

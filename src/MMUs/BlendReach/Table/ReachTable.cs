@@ -182,7 +182,7 @@ internal sealed class ReachTable
     public static ReachTable ReadCsv(string path)
     {
         using var reader = new StreamReader(path);
-        using var csv = new CsvReader(reader, new CsvConfiguration(CultureInfo.InvariantCulture));
+        using var csv = new CsvReader(reader, new CsvConfiguration(CultureInfo.InvariantCulture) { PrepareHeaderForMatch = args => args.Header.ToLowerInvariant() });
         var rows = csv.GetRecords<Row>().ToList();
         var divisions = (int)Math.Round(Math.Sqrt(rows.Count)) - 1;
         var positions = new V3[rows.Count];

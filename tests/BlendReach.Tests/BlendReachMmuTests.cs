@@ -1,0 +1,203 @@
+using System.Globalization;
+using MMI.Tests;
+using MMICSharp.Common;
+using MMICSharp.Common.Attributes;
+using MMICSharp.Manifests;
+using MMICSharp.Packages;
+using MMIStandard;
+using MMUs.BlendReach;
+using MMUs.BlendReach.Kinematics;
+
+namespace BlendReach.Tests;
+
+public class BlendReachMmuTests
+{
+    private const double Dt = 1.0 / 30;
+
+    private static (BlendReachMMU Mmu, List<double> RestPosture) Create(double height = DefaultAvatar.DefaultBodyHeight, Dictionary<string, string>? properties = null)
+    {
+        var mmu = new BlendReachMMU();
+        var response = mmu.Initialize(DefaultAvatar.Create("avatar", height), properties ?? []);
+        Assert.True(response.Successful, string.Join("; ", response.LogData ?? []));
+        return (mmu, TestAvatars.RestPosture(mmu.Model!.Library, new V3(0.8, 0, -1.5), 40));
+    }
+
+    private static MInstruction Instruction(Dictionary<string, string> properties) => new(Guid.NewGuid().ToString(), "reach", "Pose/Reach") { Properties = properties };
+
+    private static string Position(V3 p) => string.Create(CultureInfo.InvariantCulture, $"{p.X:R},{p.Y:R},{p.Z:R}");
+
+    private static (List<double> Posture, List<MSimulationEvent> Events, int Steps) Run(BlendReachMMU mmu, MInstruction instruction, List<double> start)
+    {
+        var state = new MSimulationState(new MAvatarPostureValues("avatar", start), new MAvatarPostureValues("avatar", start));
+        var response = mmu.AssignInstruction(instruction, state);
+        Assert.True(response.Successful, string.Join("; ", response.LogData ?? []));
+        var events = new List<MSimulationEvent>();
+        var posture = start;
+        for (var step = 1; step < 1000; step++)
+        {
+            var result = mmu.DoStep(Dt, new MSimulationState(state.Initial, new MAvatarPostureValues("avatar", posture)));
+            posture = result.Posture.PostureData;
+            events.AddRange(result.Events);
+            if (result.Events.Any(e => e.Type == mmiConstants.MSimulationEvent_End))
+            {
+                return (posture, events, step);
+            }
+        }
+
+        throw new Xunit.Sdk.XunitException("The reach never raised end.");
+    }
+
+    [Fact]
+    public void Reaches_a_scene_object_by_TargetID_and_raises_start_stroke_end_end_once()
+    {
+        var (mmu, rest) = Create();
+        var library = mmu.Model!.Library;
+        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.55, 0.62);
+        var scene = new MMIScene();
+        scene.Apply(new MSceneUpdate { AddedSceneObjects = [new MSceneObject("cup-1", "Cup", new MTransform("cup-1", target.ToM(), new MQuaternion(0, 0, 0, 1)))] });
+        mmu.SceneAccess = scene;
+
+        var instruction = Instruction(new() { ["TargetID"] = "cup-1" });
+        var (posture, events, _) = Run(mmu, instruction, rest);
+
+        Assert.Equal(["start", "stroke_end", "end"], events.Select(e => e.Type).ToArray());
+        Assert.All(events, e => Assert.Equal(instruction.ID, e.Reference));
+        var error = V3.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target);
+        Assert.True(error < 0.010, $"wrist {error * 1000:F1} mm from the target");
+
+        // Joints the reach does not drive pass through unchanged: the left arm and the legs.
+        var s = library.Skeleton;
+        foreach (var joint in new[] { MJointType.LeftElbow, MJointType.RightKnee, MJointType.HeadJoint })
+        {
+            var r = s.RotationIndex[s[joint]];
+            Assert.Equal(rest.Skip(r).Take(4), posture.Skip(r).Take(4));
+        }
+    }
+
+    [Fact]
+    public void Reaches_a_scene_object_by_GoalObjectName_and_a_geometry_constraint()
+    {
+        var (mmu, rest) = Create();
+        var library = mmu.Model!.Library;
+        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.3, 0.8);
+        var scene = new MMIScene();
+        scene.Apply(new MSceneUpdate { AddedSceneObjects = [new MSceneObject("t", "Target", new MTransform("t", target.ToM(), new MQuaternion(0, 0, 0, 1)))] });
+        mmu.SceneAccess = scene;
+        var (byName, _, _) = Run(mmu, Instruction(new() { ["GoalObjectName"] = "Target" }), rest);
+        Assert.True(V3.Distance(TestAvatars.Wrist(library.Skeleton, byName, ReachSide.Right), target) < 0.010);
+
+        var constraint = new MConstraint("c") { GeometryConstraint = new MGeometryConstraint("") { ParentToConstraint = new MTransform("c", target.ToM(), new MQuaternion(0, 0, 0, 1)) } };
+        var instruction = Instruction([]);
+        instruction.Constraints = [constraint];
+        var (byConstraint, _, _) = Run(mmu, instruction, rest);
+        Assert.True(V3.Distance(TestAvatars.Wrist(library.Skeleton, byConstraint, ReachSide.Right), target) < 0.010);
+    }
+
+    [Fact]
+    public void Refinement_puts_the_wrist_on_the_target()
+    {
+        var (mmu, rest) = Create();
+        var library = mmu.Model!.Library;
+        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.71, 0.33) + new V3(0.02, -0.015, 0.01);
+        var (posture, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(target), ["Refine"] = "true" }), rest);
+        Assert.True(V3.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target) < 0.001);
+    }
+
+    [Fact]
+    public void A_target_far_from_every_entry_is_refused_with_the_distance()
+    {
+        var (mmu, rest) = Create();
+        var library = mmu.Model!.Library;
+        var reachable = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.5, 0.5);
+        var far = reachable + new V3(0, 1.2, 0);
+        var instruction = Instruction(new() { ["TargetPosition"] = Position(far) });
+        var response = mmu.AssignInstruction(instruction, new MSimulationState(new MAvatarPostureValues("avatar", rest), new MAvatarPostureValues("avatar", rest)));
+        Assert.False(response.Successful);
+        var log = string.Join(" ", response.LogData);
+        Assert.Contains("not within reach", log, StringComparison.Ordinal);
+        Assert.Matches(@"\d\.\d{3} m", log);
+
+        var check = mmu.CheckPrerequisites(instruction);
+        Assert.False(check.Successful);
+        Assert.Contains("not within reach", string.Join(" ", check.LogData), StringComparison.Ordinal);
+        Assert.True(mmu.CheckPrerequisites(Instruction(new() { ["TargetPosition"] = Position(reachable) })).Successful);
+    }
+
+    [Fact]
+    public void The_left_hand_mirrors_the_right()
+    {
+        // The avatar at the origin facing +Z: the midplane is x = 0, so a mirrored target is (−x, y, z).
+        var mmu = new BlendReachMMU();
+        Assert.True(mmu.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
+        var library = mmu.Model!.Library;
+        var rest = TestAvatars.RestPosture(library, V3.Zero, 0);
+        var right = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.42, 0.77);
+        var left = new V3(-right.X, right.Y, right.Z);
+        var (rp, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(right) }), rest);
+        var (lp, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(left), ["Hand"] = "Left" }), rest);
+        var rw = TestAvatars.Wrist(library.Skeleton, rp, ReachSide.Right);
+        var lw = TestAvatars.Wrist(library.Skeleton, lp, ReachSide.Left);
+        Assert.True(V3.Distance(new V3(-rw.X, rw.Y, rw.Z), lw) < 1e-6, $"right {rw}, left {lw}");
+        Assert.True(V3.Distance(lw, left) < 0.010);
+    }
+
+    [Theory]
+    [InlineData(1.95)]
+    [InlineData(1.55)]
+    public void Tall_and_short_avatars_reach_as_accurately(double height)
+    {
+        var (mmu, rest) = Create(height);
+        Assert.StartsWith("rebuilt", mmu.TableReport, StringComparison.Ordinal);
+        var library = mmu.Model!.Library;
+        var random = new Random(17);
+        var errors = new List<double>();
+        for (var k = 0; k < 10; k++)
+        {
+            var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, random.NextDouble(), random.NextDouble());
+            var (posture, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(target) }), rest);
+            errors.Add(V3.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target));
+        }
+
+        Assert.True(errors.Average() < 0.010 && errors.Max() < 0.025, $"mean {errors.Average() * 1000:F1} mm, max {errors.Max() * 1000:F1} mm");
+    }
+
+    [Fact]
+    public void The_default_avatar_uses_the_shipped_table()
+    {
+        var (mmu, _) = Create();
+        Assert.StartsWith("shipped", mmu.TableReport, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void Freeform_cartesian_is_an_option()
+    {
+        var (mmu, rest) = Create(properties: new() { ["BlendMode"] = "FreeformCartesian" });
+        var library = mmu.Model!.Library;
+        Assert.Equal(MMUs.BlendReach.Blending.BlendSpaceMode.FreeformCartesian, library.Space.Mode);
+        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.5, 0.5);
+        var (posture, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(target) }), rest);
+        Assert.True(V3.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target) < 0.010);
+    }
+
+    [Fact]
+    public void Description_json_matches_the_attributes()
+    {
+        var path = Path.Combine(RepositoryPaths.Root, "src", "MMUs", "BlendReach", "description.json");
+        var expected = Manifest.Write(MMUDescriptionGenerator.FromType(typeof(BlendReachMMU), "BlendReach.dll"));
+        Assert.Equal(expected, Manifest.Write(Manifest.ReadMmuDescription(path)));
+        Assert.Equal("mmi.net:BlendReach/1.0", Manifest.ReadMmuDescription(path).ID);
+    }
+
+    [Fact]
+    public void The_package_opens_without_errors()
+    {
+        var package = MmuPackage.Open(Path.Combine(RepositoryPaths.Root, "artifacts", "mmus", "BlendReach"));
+        Assert.Empty(package.Validation.Errors);
+        Assert.Equal("BlendReach.dll", package.AssemblyFile.RelativePath.ToString());
+        var files = package.Files.Select(f => f.RelativePath.ToString().Replace('\\', '/')).ToList();
+        Assert.Contains("Data/reach-table.csv", files);
+        Assert.Contains("Clips/blend-space.json", files);
+        Assert.Contains("Clips/front-middle.bvh", files);
+        Assert.DoesNotContain(files, f => f.StartsWith("MMICSharp", StringComparison.Ordinal));
+    }
+}
