@@ -18,7 +18,13 @@ internal static class ReachPicture
         var library = ClipLibrary.Load(clipsFolder, avatar);
         var table = ReachTable.Build(library, ReachSide.Right);
         var skeleton = library.Skeleton;
-        var idle = library.Right[0].Frames[0];
+        var idle = library.Right[0].Frames[0].Clone();
+        var leftIdle = library.Left[0].Frames[0];
+        foreach (var j in library.LeftArm.Driven.Except(library.LeftArm.Spine))
+        {
+            idle.Rotation[j] = leftIdle.Rotation[j];
+        }
+
         var gp = new V3[skeleton.Count];
         var gr = new Q[skeleton.Count];
         skeleton.Forward(idle, gp, gr);
@@ -91,7 +97,7 @@ internal static class ReachPicture
             line.LineWidth = 2;
         }
 
-        plot.Title(title);
+        plot.Title(title + "\ncolour: hue = u (blue 0 to red 1), lightness = v (dark 0 to light 1)");
         plot.XLabel(xLabel);
         plot.YLabel(yLabel);
         plot.Axes.SquareUnits();
