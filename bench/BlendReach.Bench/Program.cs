@@ -51,6 +51,7 @@ internal static class Program
         var random = new Random(20261213 + (int)(height * 100));
         var start = Start(model, skeleton);
         var targets = new List<(V3 World, ReachSide Side)>();
+        var drawn = new List<(double U, double V)>();
         var arm = model.Library.RightArm;
         var startPose = skeleton.FromValues(start);
         var gp = new V3[skeleton.Count];
@@ -67,13 +68,26 @@ internal static class Program
             model.Library.Blender(side).Evaluate(model.Library.Space.Weights(u, v), 1, pose);
             var local = model.Library.Arm(side).WristInPelvisFrame(pose);
             targets.Add((gp[arm.Pelvis] + (body * local), side));
+            drawn.Add((u, v));
         }
 
         var ok = true;
+
+        // The table alone (bilinear inversion, no polish on the blend): the wrist a plan's weights reach at the end.
+        var tableOnly = new List<double>();
+        foreach (var (target, side) in targets)
+        {
+            var a = model.Library.Arm(side);
+            var local = body.Inverse * (target - gp[a.Pelvis]);
+            var plan = model.Plan(local, side, interpolate: true, polish: false);
+            tableOnly.Add(V3.Distance(model.WristAt(side, plan.U, plan.V), local));
+        }
+
+        Console.WriteLine($"  {"table interpolation only",-30} mean {tableOnly.Average() * 1000,7:F2} mm  max {tableOnly.Max() * 1000,7:F2} mm  p95 {Percentile(tableOnly, 0.95) * 1000,7:F2} mm  (weights only, no MMU run)");
         foreach (var (name, properties, meanLimit, maxLimit) in new (string, Dictionary<string, string>, double, double)[]
         {
             ("nearest entry", new() { ["Interpolate"] = "false" }, 0.030, double.PositiveInfinity),
-            ("interpolated", new() { ["Interpolate"] = "true" }, 0.010, 0.025),
+            ("interpolated (+ blend polish)", new() { ["Interpolate"] = "true" }, 0.010, 0.025),
             ("interpolated + IK refinement", new() { ["Refine"] = "true" }, 0.001, double.PositiveInfinity),
         })
         {
@@ -93,11 +107,17 @@ internal static class Program
                 steps += n;
             }
 
+            var worstIndex = errors.IndexOf(errors.Max());
             var mean = errors.Average();
             var max = errors.Max();
             var pass = mean <= meanLimit && max <= maxLimit && maxTurn <= 10;
             ok &= pass;
             Console.WriteLine($"  {name,-30} mean {mean * 1000,7:F2} mm  max {max * 1000,7:F2} mm  p95 {Percentile(errors, 0.95) * 1000,7:F2} mm  max turn/frame {maxTurn,5:F2} deg  ({steps} steps) {(pass ? "ok" : "MISSED")}");
+            if (Environment.GetEnvironmentVariable("BENCH_VERBOSE") == "1")
+            {
+                Console.WriteLine($"    worst target drawn at (u, v) = ({drawn[worstIndex].U:F4}, {drawn[worstIndex].V:F4})");
+            }
+
             if (maxTurn > 10)
             {
                 Console.WriteLine($"    largest turn: {WorstTurn}");
@@ -177,7 +197,7 @@ internal static class Program
         var sink = 0.0;
         foreach (var q in queries)
         {
-            sink += model.Plan(q, ReachSide.Right, interpolate: true).U;
+            sink += model.Plan(q, ReachSide.Right, interpolate: true, polish: false).U;
         }
 
         const int rounds = 20;
@@ -186,7 +206,7 @@ internal static class Program
         {
             foreach (var q in queries)
             {
-                sink += model.Plan(q, ReachSide.Right, interpolate: true).U;
+                sink += model.Plan(q, ReachSide.Right, interpolate: true, polish: false).U;
             }
         }
 
@@ -233,7 +253,14 @@ internal static class Program
         var weights = watch.Elapsed.TotalMicroseconds / (rounds * queries.Length);
         Console.WriteLine($"  parts: interpolation {interp:F2} us, weights {weights:F2} us");
         Console.WriteLine();
-        Console.WriteLine($"Lookup per query: {perQuery:F2} us (k-d nearest {nearestOnly:F2} us + interpolation + weights); linear scan would be {scan:F1} us  [{sink:F0}]");
+        watch.Restart();
+        foreach (var q in queries.Take(2000))
+        {
+            sink += model.Plan(q, ReachSide.Right, interpolate: true, polish: true).U;
+        }
+
+        var withPolish = watch.Elapsed.TotalMicroseconds / 2000;
+        Console.WriteLine($"Lookup per query: {perQuery:F2} us (k-d nearest {nearestOnly:F2} us + interpolation + weights); linear scan would be {scan:F1} us; whole plan with polish {withPolish:F1} us  [{sink:F0}]");
         return perQuery <= 5;
     }
 

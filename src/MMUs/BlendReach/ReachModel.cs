@@ -15,9 +15,17 @@ internal sealed class ReachModel
     /// <summary>A target farther than this from every table entry is out of reach (the paper's 0.1 m).</summary>
     public const double MaxTableDistance = 0.1;
 
+    // Blenders of the pelvis-to-wrist chain only, and a scratch pose, for checking a plan against the real blend.
+    private readonly ClipBlender _rightChain;
+    private readonly ClipBlender _leftChain;
+    private readonly Pose _scratch;
+
     public ReachModel(ClipLibrary library, ReachTable rightTable, TimeSpan tableTime, string tableSource)
     {
         Library = library;
+        _rightChain = new ClipBlender(library.Right, library.RightArm.ChainToWrist[1..]);
+        _leftChain = new ClipBlender(library.Left, library.LeftArm.ChainToWrist[1..]);
+        _scratch = library.Skeleton.NewPose();
         RightTable = rightTable;
         LeftTable = rightTable.Mirrored();
         TableTime = tableTime;
@@ -55,9 +63,20 @@ internal sealed class ReachModel
         return new ReachModel(library, table, watch.Elapsed, fits ? "shipped" : "rebuilt");
     }
 
+    /// <summary>Where the wrist ends up (pelvis frame) for blend parameters (u, v).</summary>
+    public V3 WristAt(ReachSide side, double u, double v)
+    {
+        var weights = Library.Space.Weights(u, v);
+        (side == ReachSide.Left ? _leftChain : _rightChain).Evaluate(weights, 1, _scratch);
+        return Library.Arm(side).WristInPelvisFrame(_scratch);
+    }
+
     /// <summary>Resolves a pelvis-frame target: nearest entry through the spatial index, then (optionally) parameters
-    /// interpolated between the entries around it.</summary>
-    public ReachPlan Plan(V3 targetInPelvis, ReachSide side, bool interpolate)
+    /// interpolated between the entries around it, then (optionally) polished on the real blend.</summary>
+    /// <remarks>The polish matters where the table's bilinear patches fit the blend poorly: near the idle clip the
+    /// polar blend changes direction fastest, and a grid cell there can be centimetres across. A few Gauss–Newton
+    /// steps on the blend itself (finite differences, each step a handful of blend evaluations) close that gap.</remarks>
+    public ReachPlan Plan(V3 targetInPelvis, ReachSide side, bool interpolate, bool polish = true)
     {
         var table = Table(side);
         var (index, distance) = table.Nearest(targetInPelvis);
@@ -66,10 +85,61 @@ internal sealed class ReachModel
         if (interpolate)
         {
             (u, v, _) = table.Interpolate(targetInPelvis, index);
+            if (polish)
+            {
+                (u, v) = Polish(side, targetInPelvis, u, v);
+            }
         }
 
         var weights = Library.Space.Weights(u, v);
         return new ReachPlan(side, u, v, weights, distance, index, targetInPelvis);
+    }
+
+    private (double U, double V) Polish(ReachSide side, V3 target, double u, double v)
+    {
+        const double tolerance = 2e-4;
+        const double h = 1e-4;
+        var error = (target - WristAt(side, u, v)).Length;
+        for (var iteration = 0; iteration < 4 && error > tolerance; iteration++)
+        {
+            var p = WristAt(side, u, v);
+            var hu = u + h <= 1 ? h : -h;
+            var hv = v + h <= 1 ? h : -h;
+            var du = (WristAt(side, u + hu, v) - p) / hu;
+            var dv = (WristAt(side, u, v + hv) - p) / hv;
+            var e = target - p;
+            var a = V3.Dot(du, du);
+            var b = V3.Dot(du, dv);
+            var c = V3.Dot(dv, dv);
+            var det = (a * c) - (b * b);
+            if (Math.Abs(det) < 1e-18)
+            {
+                break;
+            }
+
+            var su = ((c * V3.Dot(du, e)) - (b * V3.Dot(dv, e))) / det;
+            var sv = ((a * V3.Dot(dv, e)) - (b * V3.Dot(du, e))) / det;
+
+            // Accept only steps that help, halving them otherwise: the blend is only piecewise smooth.
+            var improved = false;
+            for (var scale = 1.0; scale > 0.05 && !improved; scale /= 2)
+            {
+                var nu = Math.Clamp(u + (scale * su), 0, 1);
+                var nv = Math.Clamp(v + (scale * sv), 0, 1);
+                var ne = (target - WristAt(side, nu, nv)).Length;
+                if (ne < error)
+                {
+                    (u, v, error, improved) = (nu, nv, ne, true);
+                }
+            }
+
+            if (!improved)
+            {
+                break;
+            }
+        }
+
+        return (u, v);
     }
 
     private static bool SameChain(ArmChain a, ArmChain b)
