@@ -201,3 +201,49 @@ public class BlendReachMmuTests
         Assert.DoesNotContain(files, f => f.StartsWith("MMICSharp", StringComparison.Ordinal));
     }
 }
+
+public class CustomClipsTests
+{
+    [Fact]
+    public void Clips_with_other_joint_names_load_through_the_joint_map()
+    {
+        // The shipped clips with the arm joints renamed the way a motion-capture rig might call them, and a
+        // blend-space.json whose jointMap names every joint: the MMU must reach exactly as with its own clips.
+        var folder = Path.Combine(Path.GetTempPath(), "blendreach-clips-" + Guid.NewGuid().ToString("N"));
+        Directory.CreateDirectory(folder);
+        try
+        {
+            var renames = new Dictionary<string, string> { ["RightShoulder"] = "R_UpperArm", ["RightElbow"] = "R_Forearm", ["RightWrist"] = "R_Hand", ["T1T2Joint"] = "Chest" };
+            foreach (var file in Directory.GetFiles(TestAvatars.ClipsFolder, "*.bvh"))
+            {
+                var text = File.ReadAllText(file);
+                foreach (var (from, to) in renames)
+                {
+                    text = text.Replace($"JOINT {from}\n", $"JOINT {to}\n", StringComparison.Ordinal);
+                }
+
+                File.WriteAllText(Path.Combine(folder, Path.GetFileName(file)), text);
+            }
+
+            var avatar = DefaultAvatar.Create("avatar");
+            var map = avatar.ZeroPosture.Joints.ToDictionary(j => renames.TryGetValue(j.ID, out var renamed) ? renamed : j.ID, j => j.Type.ToString());
+            var json = File.ReadAllText(Path.Combine(TestAvatars.ClipsFolder, "blend-space.json"))
+                .Replace("\"jointMap\": null", "\"jointMap\": " + System.Text.Json.JsonSerializer.Serialize(map), StringComparison.Ordinal);
+            Assert.Contains("R_UpperArm", json, StringComparison.Ordinal);
+            File.WriteAllText(Path.Combine(folder, "blend-space.json"), json);
+
+            var custom = new BlendReachMMU();
+            Assert.True(custom.Initialize(avatar, new() { ["ClipsFolder"] = folder }).Successful);
+            Assert.StartsWith("rebuilt", custom.TableReport, StringComparison.Ordinal);
+            var shipped = new BlendReachMMU();
+            Assert.True(shipped.Initialize(avatar, []).Successful);
+            var a = custom.Model!.RightTable.Positions;
+            var b = shipped.Model!.RightTable.Positions;
+            Assert.All(Enumerable.Range(0, a.Length).Where(k => k % 13 == 0), k => Assert.True(V3.Distance(a[k], b[k]) < 1e-5, $"entry {k}"));
+        }
+        finally
+        {
+            Directory.Delete(folder, recursive: true);
+        }
+    }
+}
