@@ -247,3 +247,50 @@ public class CustomClipsTests
         }
     }
 }
+
+public class CheckpointTests
+{
+    [Fact]
+    public void Restoring_a_checkpoint_reproduces_the_following_steps_exactly()
+    {
+        var mmu = new BlendReachMMU();
+        Assert.True(mmu.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
+        var library = mmu.Model!.Library;
+        var rest = TestAvatars.RestPosture(library, new V3(0.3, 0, 0.2), -20);
+        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Left, 0.6, 0.4);
+        var instruction = new MInstruction("i1", "reach", "Pose/Reach")
+        {
+            Properties = new() { ["TargetPosition"] = FormattableString.Invariant($"{target.X:R},{target.Y:R},{target.Z:R}"), ["Hand"] = "Left", ["Refine"] = "true" },
+        };
+        var initial = new MAvatarPostureValues("avatar", rest);
+        Assert.True(mmu.AssignInstruction(instruction, new MSimulationState(initial, initial)).Successful);
+        var posture = rest;
+        for (var k = 0; k < 10; k++)
+        {
+            posture = mmu.DoStep(1 / 30.0, new MSimulationState(initial, new MAvatarPostureValues("avatar", posture))).Posture.PostureData;
+        }
+
+        var checkpoint = mmu.CreateCheckpoint();
+        var at = posture;
+        List<List<double>> Continue(BlendReachMMU m)
+        {
+            var p = at;
+            var frames = new List<List<double>>();
+            for (var k = 0; k < 60; k++)
+            {
+                var r = m.DoStep(1 / 30.0, new MSimulationState(initial, new MAvatarPostureValues("avatar", p)));
+                p = r.Posture.PostureData;
+                frames.Add(p);
+            }
+
+            return frames;
+        }
+
+        var first = Continue(mmu);
+        var other = new BlendReachMMU();
+        Assert.True(other.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
+        Assert.True(other.RestoreCheckpoint(checkpoint).Successful);
+        var second = Continue(other);
+        Assert.Equal(first, second);
+    }
+}

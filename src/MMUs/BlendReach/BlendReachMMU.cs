@@ -254,6 +254,81 @@ public sealed class BlendReachMMU : MMUBase
         return new MBoolResponse(true);
     }
 
+    /// <summary>Saves the running reach (or that there is none) so <see cref="RestoreCheckpoint"/> can continue it.</summary>
+    /// <returns>UTF-8 JSON; the clips and tables are not included (they come from Initialize).</returns>
+    public override byte[] CreateCheckpoint()
+    {
+        var a = _active;
+        var state = a is null ? new Checkpoint() : new Checkpoint
+        {
+            InstructionId = a.InstructionId,
+            Side = a.Plan.Side,
+            U = a.Plan.U,
+            V = a.Plan.V,
+            Weights = a.Plan.Weights,
+            NearestDistance = a.Plan.NearestDistance,
+            NearestIndex = a.Plan.NearestIndex,
+            Target = [a.Plan.TargetInPelvis.X, a.Plan.TargetInPelvis.Y, a.Plan.TargetInPelvis.Z],
+            Interpolate = a.Options.Interpolate,
+            Refine = a.Options.Refine,
+            BlendInDuration = a.Options.BlendInDuration,
+            HoldDuration = a.Options.HoldDuration,
+            Start = _skeleton!.ToValues(a.Start),
+            Duration = a.Duration,
+            Correction = [a.Correction.X, a.Correction.Y, a.Correction.Z],
+            Elapsed = a.Elapsed,
+            Started = a.Started,
+            StrokeEnded = a.StrokeEnded,
+            Ended = a.Ended,
+        };
+        state.LastPosture = _lastPosture;
+        return System.Text.Json.JsonSerializer.SerializeToUtf8Bytes(state);
+    }
+
+    /// <summary>Continues from a <see cref="CreateCheckpoint"/> of an MMU initialised with the same avatar.</summary>
+    /// <param name="data">The checkpoint.</param>
+    /// <returns>Success, or failure when the data is not a BlendReach checkpoint or the MMU is not initialised.</returns>
+    public override MBoolResponse RestoreCheckpoint(byte[] data)
+    {
+        if (_skeleton is null || _model is null)
+        {
+            return Failure("BlendReach is not initialised; call Initialize first.");
+        }
+
+        Checkpoint? state;
+        try
+        {
+            state = System.Text.Json.JsonSerializer.Deserialize<Checkpoint>(data);
+        }
+        catch (System.Text.Json.JsonException e)
+        {
+            return Failure($"Not a BlendReach checkpoint: {e.Message}");
+        }
+
+        if (state is null)
+        {
+            return Failure("Not a BlendReach checkpoint.");
+        }
+
+        _lastPosture = state.LastPosture;
+        if (state.InstructionId is null || state.Start is null || state.Weights is null || state.Target is not { Length: 3 } || state.Correction is not { Length: 3 })
+        {
+            _active = null;
+            return new MBoolResponse(true);
+        }
+
+        var plan = new ReachPlan(state.Side, state.U, state.V, state.Weights, state.NearestDistance, state.NearestIndex, new V3(state.Target[0], state.Target[1], state.Target[2]));
+        var options = new ReachOptions { Side = state.Side, Interpolate = state.Interpolate, Refine = state.Refine, BlendInDuration = state.BlendInDuration, HoldDuration = state.HoldDuration };
+        _active = new Active(state.InstructionId, plan, options, _skeleton.FromValues(state.Start), state.Duration, new V3(state.Correction[0], state.Correction[1], state.Correction[2]))
+        {
+            Elapsed = state.Elapsed,
+            Started = state.Started,
+            StrokeEnded = state.StrokeEnded,
+            Ended = state.Ended,
+        };
+        return new MBoolResponse(true);
+    }
+
     private void Compose(Active active, Pose pose)
     {
         var s = _skeleton!;
@@ -461,6 +536,49 @@ public sealed class BlendReachMMU : MMUBase
         public double BlendInDuration { get; init; } = DefaultBlendInDuration;
 
         public double HoldDuration { get; init; } = DefaultHoldDuration;
+    }
+
+    private sealed class Checkpoint
+    {
+        public string? InstructionId { get; set; }
+
+        public ReachSide Side { get; set; }
+
+        public double U { get; set; }
+
+        public double V { get; set; }
+
+        public double[]? Weights { get; set; }
+
+        public double NearestDistance { get; set; }
+
+        public int NearestIndex { get; set; }
+
+        public double[]? Target { get; set; }
+
+        public bool Interpolate { get; set; }
+
+        public bool Refine { get; set; }
+
+        public double BlendInDuration { get; set; }
+
+        public double HoldDuration { get; set; }
+
+        public List<double>? Start { get; set; }
+
+        public double Duration { get; set; }
+
+        public double[]? Correction { get; set; }
+
+        public double Elapsed { get; set; }
+
+        public bool Started { get; set; }
+
+        public bool StrokeEnded { get; set; }
+
+        public bool Ended { get; set; }
+
+        public List<double>? LastPosture { get; set; }
     }
 
     private sealed class Active(string instructionId, ReachPlan plan, ReachOptions options, Pose start, double duration, V3 correction)
