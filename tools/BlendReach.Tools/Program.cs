@@ -48,6 +48,9 @@ internal static class Program
                 // Prints what the MMU's attributes say, to compare with the hand-written description.json.
                 Console.Write(MMICSharp.Manifests.Manifest.Write(MMICSharp.Common.Attributes.MMUDescriptionGenerator.FromType(typeof(BlendReachMMU), "BlendReach.dll")));
                 return 0;
+            case "profile":
+                Profile(args.Length > 1 ? args[1] : "across-up");
+                return 0;
             case "stats":
                 Stats(clips);
                 break;
@@ -61,6 +64,27 @@ internal static class Program
 
         Console.WriteLine($"{args[0]}: {watch.Elapsed.TotalSeconds:F2} s");
         return 0;
+    }
+
+    private static void Profile(string name)
+    {
+        // Per-frame turn of the arm joints of one synthesised clip at its unpaced duration (for tuning the synthesis).
+        var skeleton = new SkeletonModel(DefaultAvatar.Create());
+        var synthesizer = new ReachSynthesizer(skeleton);
+        var spec = ReachClipSpec.Defaults.First(c => c.Name == name);
+        var frames = synthesizer.Synthesize(spec);
+        var arm = new ArmChain(skeleton, ReachSide.Right);
+        var gp = new V3[skeleton.Count];
+        var a = new Q[skeleton.Count];
+        var b = new Q[skeleton.Count];
+        skeleton.Forward(frames[0], gp, a);
+        for (var f = 1; f < frames.Count; f++)
+        {
+            skeleton.Forward(frames[f], gp, b);
+            double T(int j) => Q.Angle(a[j], b[j]) * 180 / Math.PI;
+            Console.WriteLine($"{f,3} shoulder {T(arm.Shoulder),6:F2} elbow {T(arm.Elbow),6:F2} wrist {T(arm.Wrist),6:F2}  local elbow {Q.Angle(frames[f - 1].Rotation[arm.Elbow], frames[f].Rotation[arm.Elbow]) * 180 / Math.PI,6:F2}");
+            (a, b) = (b, a);
+        }
     }
 
     private static void Stats(string clips)

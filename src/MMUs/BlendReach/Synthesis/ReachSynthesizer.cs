@@ -3,7 +3,8 @@ using MMUs.BlendReach.Kinematics;
 namespace MMUs.BlendReach.Synthesis;
 
 /// <summary>Synthesises natural right-arm reaches on the intermediate skeleton, standing in for motion capture: the
-/// wrist follows a minimum-jerk path (Flash &amp; Hogan 1985) from the rest pose to the reach point, the arm is solved
+/// wrist moves with minimum-jerk timing (Flash &amp; Hogan 1985) along an arc about the shoulder from the rest pose to
+/// the reach point, the arm is solved
 /// with analytic two-bone IK with the elbow swivelled down, out and back, the shoulder lifts and protracts a little, and
 /// the torso turns and leans in proportion to the progress of the reach.</summary>
 internal sealed class ReachSynthesizer
@@ -109,7 +110,13 @@ internal sealed class ReachSynthesizer
             var pose = _skeleton.NewPose();
             ApplyTorso(pose, spec, s);
             ApplyShoulder(pose, spec, s);
-            var wrist = V3.Lerp(rest, goal, s) + (outward * (0.06 * Math.Sin(Math.PI * s) * (spec.IsIdle ? 0 : 1)));
+            // Around the shoulder rather than straight: the straight line from a hanging arm to a high target passes
+            // close to the shoulder, where the arm's direction (and the humerus with it) would whip round.
+            var direction0 = (rest - shoulder0).Normalized();
+            var direction1 = (goal - shoulder0).Normalized();
+            var radius = ((1 - s) * (rest - shoulder0).Length) + (s * (goal - shoulder0).Length);
+            var arc = shoulder0 + (Slerp(direction0, direction1, s) * radius);
+            var wrist = arc + (outward * (0.03 * Math.Sin(Math.PI * s) * (spec.IsIdle ? 0 : 1)));
             _skeleton.Forward(pose, _gp, _gr);
             var u = (wrist - _gp[_arm.Shoulder]).Normalized();
             var pole = Q.AxisAngle(u, swivelStart + ((swivelEnd - swivelStart) * s)) * ReferencePole(u);
@@ -129,6 +136,18 @@ internal sealed class ReachSynthesizer
 
     private static readonly V3 SwivelBase = new V3(1, 0.2, 0.6).Normalized();
     private static readonly V3 SwivelBasePole = Orthogonal(new V3(0, -1, -0.3), SwivelBase);
+
+    private static V3 Slerp(V3 a, V3 b, double t)
+    {
+        var angle = Math.Acos(Math.Clamp(V3.Dot(a, b), -1, 1));
+        if (angle < 1e-9)
+        {
+            return a;
+        }
+
+        var sin = Math.Sin(angle);
+        return (a * (Math.Sin((1 - t) * angle) / sin)) + (b * (Math.Sin(t * angle) / sin));
+    }
 
     private static V3 Orthogonal(V3 v, V3 axis)
     {
