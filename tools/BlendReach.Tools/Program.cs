@@ -15,6 +15,9 @@ internal static class Program
           clips   [--out src/MMUs/BlendReach/Clips]           synthesise the source reach clips as BVH + blend-space.json
           table   [--clips DIR] [--out FILE]                   rebuild the lookup table CSV (default: the MMU's Data/reach-table.csv)
           picture [--clips DIR] [--out docs/images/reach-table.png]  draw the table's points around the avatar
+          stats   [--clips DIR]                                clip end points, per-clip turn rates, grid spacing
+          profile NAME                                         per-frame arm turn of one synthesised clip (tuning)
+          describe                                             print the description.json the MMU's attributes imply
         """;
 
     public static int Main(string[] args)
