@@ -294,3 +294,80 @@ public class CheckpointTests
         Assert.Equal(first, second);
     }
 }
+
+public class MotionQualityTests
+{
+    [Fact]
+    public void No_joint_turns_more_than_10_degrees_per_frame_even_from_a_t_pose()
+    {
+        // Starting from the zero posture (arms out) the blend-in has far to go; it is stretched to stay within limits.
+        var mmu = new BlendReachMMU();
+        Assert.True(mmu.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
+        var library = mmu.Model!.Library;
+        var s = library.Skeleton;
+        var rest = TestAvatars.RestPosture(library, V3.Zero, 0);
+        var tpose = s.ToValues(s.NewPose());
+        var random = new Random(23);
+        for (var k = 0; k < 6; k++)
+        {
+            var side = k % 2 == 0 ? ReachSide.Right : ReachSide.Left;
+            var target = TestAvatars.ReachableTarget(library, rest, side, random.NextDouble(), random.NextDouble());
+            var instruction = new MInstruction($"i{k}", "reach", "Pose/Reach")
+            {
+                Properties = new() { ["TargetPosition"] = FormattableString.Invariant($"{target.X:R},{target.Y:R},{target.Z:R}"), ["Hand"] = side.ToString(), ["BlendInDuration"] = "0.1" },
+            };
+            var start = k < 3 ? tpose : rest;
+            var initial = new MAvatarPostureValues("avatar", start);
+            Assert.True(mmu.AssignInstruction(instruction, new MSimulationState(initial, initial)).Successful);
+            var gp = new V3[s.Count];
+            var previous = new Q[s.Count];
+            var current = new Q[s.Count];
+            s.Forward(s.FromValues(start), gp, previous);
+            var posture = start;
+            var ended = false;
+            for (var step = 0; step < 300 && !ended; step++)
+            {
+                var result = mmu.DoStep(1 / 30.0, new MSimulationState(initial, new MAvatarPostureValues("avatar", posture)));
+                posture = result.Posture.PostureData;
+                s.Forward(s.FromValues(posture), gp, current);
+                for (var j = 0; j < s.Count; j++)
+                {
+                    var turn = Q.Angle(previous[j], current[j]) * 180 / Math.PI;
+                    Assert.True(turn <= 10, $"reach {k}: {s.Ids[j]} turned {turn:F1} degrees at step {step}");
+                }
+
+                (previous, current) = (current, previous);
+                ended = result.Events.Any(e => e.Type == "end");
+            }
+
+            Assert.True(ended);
+            Assert.True(V3.Distance(TestAvatars.Wrist(s, posture, side), target) < 0.010);
+        }
+    }
+
+    [Fact]
+    public void Abort_stops_the_reach_and_bad_parameters_are_refused()
+    {
+        var mmu = new BlendReachMMU();
+        Assert.True(mmu.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
+        var library = mmu.Model!.Library;
+        var rest = TestAvatars.RestPosture(library, V3.Zero, 0);
+        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.5, 0.5);
+        var position = FormattableString.Invariant($"{target.X:R},{target.Y:R},{target.Z:R}");
+        var initial = new MAvatarPostureValues("avatar", rest);
+        var state = new MSimulationState(initial, initial);
+
+        Assert.False(mmu.AssignInstruction(new MInstruction("a", "reach", "Pose/Reach") { Properties = new() { ["TargetPosition"] = position, ["Hand"] = "Middle" } }, state).Successful);
+        Assert.False(mmu.AssignInstruction(new MInstruction("b", "reach", "Pose/Reach") { Properties = new() { ["TargetPosition"] = "1,2" } }, state).Successful);
+        Assert.False(mmu.AssignInstruction(new MInstruction("c", "reach", "Pose/Reach") { Properties = new() { ["TargetID"] = "nowhere" } }, state).Successful);
+        Assert.False(mmu.AssignInstruction(new MInstruction("d", "reach", "Pose/Reach") { Properties = [] }, state).Successful);
+
+        Assert.True(mmu.AssignInstruction(new MInstruction("e", "reach", "Pose/Reach") { Properties = new() { ["TargetPosition"] = position } }, state).Successful);
+        var moved = mmu.DoStep(0.2, state).Posture.PostureData;
+        Assert.NotEqual(rest, moved);
+        Assert.True(mmu.Abort("e").Successful);
+        var after = mmu.DoStep(0.2, new MSimulationState(initial, new MAvatarPostureValues("avatar", moved)));
+        Assert.Equal(moved, after.Posture.PostureData);
+        Assert.Empty(after.Events);
+    }
+}
