@@ -52,7 +52,7 @@ internal sealed class RawEchoClient : IBenchClient
 }
 
 /// <summary>
-/// A generated Thrift client over TBufferedTransport (64 KiB) + TCompactProtocol — what MOSIM clients speak — on a
+/// A generated Thrift client over FixedBufferTransport (64 KiB, wire-identical to TBufferedTransport) + TCompactProtocol — what MOSIM clients speak — on a
 /// socket with Nagle off. Built here rather than through <see cref="ThriftConnection.OpenAsync"/> so that Nagle is off
 /// by this program's own doing for all three targets alike (the bench checks and prints what OpenAsync does), since
 /// Nagle plus delayed ACKs would dominate every figure.

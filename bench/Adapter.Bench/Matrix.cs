@@ -183,7 +183,7 @@ internal static class Matrix
         md.AppendLine(c, $"- Command: `{settings.Command}`");
         md.AppendLine(c, $"- {runs.Count} run(s); per cell {settings.Warmup.TotalSeconds:0} s warm-up, {settings.Duration.TotalSeconds:0} s measured; closed loop (each client sends its next DoStep when the reply arrives); one connection and, for the adapter, one session per client. Figures are medians over the runs; the ratio column gives the median and range of the per-run ratios.");
         md.AppendLine(c, $"- Payload: {posture} doubles in and out; DoStep call {requestBytes} B, bare echo reply message {echoReplyBytes} B{(adapterReplyBytes > 0 ? $", adapter's result struct {adapterReplyBytes} B (the Scripted MMU adds a LogData line and an empty event list)" : "")}.");
-        md.AppendLine(c, $"- TBufferedTransport 64 KiB + TCompactProtocol both ends, TCP_NODELAY on both ends (a socket opened as `ThriftConnection.OpenAsync` does has NoDelay = {(noDelay ? "true" : "false")} too).");
+        md.AppendLine(c, $"- FixedBufferTransport 64 KiB (MMICSharp; wire-identical to TBufferedTransport) + TCompactProtocol both ends, TCP_NODELAY on both ends (a socket opened as `ThriftConnection.OpenAsync` does has NoDelay = {(noDelay ? "true" : "false")} too).");
         md.AppendLine("- Servers and clients in this one process; `alloc/step` and `CPU µs/step` (process CPU time over the measured window / steps) count both sides.");
         md.AppendLine();
         md.AppendLine("| target | clients | steps/s | p50 µs | p99 µs | p50 / bare Thrift echo | all clients served (fewest calls of one client) | alloc/step B | CPU µs/step |");
