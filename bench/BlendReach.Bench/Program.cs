@@ -1,6 +1,7 @@
 using System.Diagnostics;
 using System.Globalization;
 using MMICSharp.Common;
+using MMICSharp.Common.Numerics;
 using MMIStandard;
 using MMUs.BlendReach;
 using MMUs.BlendReach.Kinematics;
@@ -50,12 +51,12 @@ internal static class Program
 
         var random = new Random(20261213 + (int)(height * 100));
         var start = Start(model, skeleton);
-        var targets = new List<(V3 World, ReachSide Side)>();
+        var targets = new List<(Vector3D World, ReachSide Side)>();
         var drawn = new List<(double U, double V)>();
         var arm = model.Library.RightArm;
         var startPose = skeleton.FromValues(start);
-        var gp = new V3[skeleton.Count];
-        var gr = new Q[skeleton.Count];
+        var gp = new Vector3D[skeleton.Count];
+        var gr = new QuaternionD[skeleton.Count];
         skeleton.Forward(startPose, gp, gr);
         var body = arm.BodyAxes(startPose, out _);
         for (var i = 0; i < count; i++)
@@ -80,7 +81,7 @@ internal static class Program
             var a = model.Library.Arm(side);
             var local = body.Inverse * (target - gp[a.Pelvis]);
             var plan = model.Plan(local, side, interpolate: true, polish: false);
-            tableOnly.Add(V3.Distance(model.WristAt(side, plan.U, plan.V), local));
+            tableOnly.Add(Vector3D.Distance(model.WristAt(side, plan.U, plan.V), local));
         }
 
         Console.WriteLine($"  {"table interpolation only",-30} mean {tableOnly.Average() * 1000,7:F2} mm  max {tableOnly.Max() * 1000,7:F2} mm  p95 {Percentile(tableOnly, 0.95) * 1000,7:F2} mm  (weights only, no MMU run)");
@@ -127,7 +128,7 @@ internal static class Program
         return ok;
     }
 
-    private static (double Error, double MaxTurn, int Steps) Reach(BlendReachMMU mmu, SkeletonModel skeleton, List<double> start, V3 target, ReachSide side, Dictionary<string, string> properties)
+    private static (double Error, double MaxTurn, int Steps) Reach(BlendReachMMU mmu, SkeletonModel skeleton, List<double> start, Vector3D target, ReachSide side, Dictionary<string, string> properties)
     {
         var instruction = new MInstruction(Guid.NewGuid().ToString(), "reach", "Pose/Reach") { Properties = properties };
         var state = new MSimulationState(new MAvatarPostureValues("bench", start), new MAvatarPostureValues("bench", start));
@@ -137,9 +138,9 @@ internal static class Program
             throw new InvalidOperationException(string.Join("; ", response.LogData ?? []));
         }
 
-        var previous = new Q[skeleton.Count];
-        var current = new Q[skeleton.Count];
-        var gp = new V3[skeleton.Count];
+        var previous = new QuaternionD[skeleton.Count];
+        var current = new QuaternionD[skeleton.Count];
+        var gp = new Vector3D[skeleton.Count];
         skeleton.Forward(skeleton.FromValues(start), gp, previous);
         var maxTurn = 0.0;
         var posture = start;
@@ -150,7 +151,7 @@ internal static class Program
             skeleton.Forward(skeleton.FromValues(posture), gp, current);
             for (var j = 0; j < skeleton.Count; j++)
             {
-                var turn = Q.Angle(previous[j], current[j]) * 180 / Math.PI;
+                var turn = QuaternionD.AngleRadians(previous[j], current[j]) * 180 / Math.PI;
                 if (turn > maxTurn)
                 {
                     maxTurn = turn;
@@ -162,7 +163,7 @@ internal static class Program
             if (result.Events.Any(e => e.Type == "end"))
             {
                 var wrist = gp[skeleton[side == ReachSide.Left ? MJointType.LeftWrist : MJointType.RightWrist]];
-                return (V3.Distance(wrist, target), maxTurn, step + 1);
+                return (Vector3D.Distance(wrist, target), maxTurn, step + 1);
             }
         }
 
@@ -181,8 +182,8 @@ internal static class Program
         }
 
         var root = skeleton[MJointType.Root];
-        pose.Translation[root] = new V3(1.2, 0, -0.7);
-        pose.Rotation[root] = Q.AxisAngle(V3.UnitY, 35 * Math.PI / 180);
+        pose.Translation[root] = new Vector3D(1.2, 0, -0.7);
+        pose.Rotation[root] = QuaternionD.FromAxisAngleRadians(Vector3D.UnitY, 35 * Math.PI / 180);
         return skeleton.ToValues(pose);
     }
 
@@ -193,7 +194,7 @@ internal static class Program
         var model = mmu.Model!;
         var random = new Random(7);
         var table = model.RightTable;
-        var queries = Enumerable.Range(0, 10_000).Select(_ => table.Positions[random.Next(table.Count)] + new V3(random.NextDouble() - 0.5, random.NextDouble() - 0.5, random.NextDouble() - 0.5) * 0.04).ToArray();
+        var queries = Enumerable.Range(0, 10_000).Select(_ => table.Positions[random.Next(table.Count)] + new Vector3D(random.NextDouble() - 0.5, random.NextDouble() - 0.5, random.NextDouble() - 0.5) * 0.04).ToArray();
         var sink = 0.0;
         foreach (var q in queries)
         {

@@ -2,6 +2,7 @@ using System.Globalization;
 using MMI.Tests;
 using MMICSharp.Common;
 using MMICSharp.Common.Attributes;
+using MMICSharp.Common.Numerics;
 using MMICSharp.Manifests;
 using MMICSharp.Packages;
 using MMIStandard;
@@ -19,12 +20,12 @@ public class BlendReachMmuTests
         var mmu = new BlendReachMMU();
         var response = mmu.Initialize(DefaultAvatar.Create("avatar", height), properties ?? []);
         Assert.True(response.Successful, string.Join("; ", response.LogData ?? []));
-        return (mmu, TestAvatars.RestPosture(mmu.Model!.Library, new V3(0.8, 0, -1.5), 40));
+        return (mmu, TestAvatars.RestPosture(mmu.Model!.Library, new Vector3D(0.8, 0, -1.5), 40));
     }
 
     private static MInstruction Instruction(Dictionary<string, string> properties) => new(Guid.NewGuid().ToString(), "reach", "Pose/Reach") { Properties = properties };
 
-    private static string Position(V3 p) => string.Create(CultureInfo.InvariantCulture, $"{p.X:R},{p.Y:R},{p.Z:R}");
+    private static string Position(Vector3D p) => string.Create(CultureInfo.InvariantCulture, $"{p.X:R},{p.Y:R},{p.Z:R}");
 
     private static (List<double> Posture, List<MSimulationEvent> Events, int Steps) Run(BlendReachMMU mmu, MInstruction instruction, List<double> start)
     {
@@ -54,7 +55,7 @@ public class BlendReachMmuTests
         var library = mmu.Model!.Library;
         var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.55, 0.62);
         var scene = new MMIScene();
-        scene.Apply(new MSceneUpdate { AddedSceneObjects = [new MSceneObject("cup-1", "Cup", new MTransform("cup-1", target.ToM(), new MQuaternion(0, 0, 0, 1)))] });
+        scene.Apply(new MSceneUpdate { AddedSceneObjects = [new MSceneObject("cup-1", "Cup", new MTransform("cup-1", target.ToMVector3(), new MQuaternion(0, 0, 0, 1)))] });
         mmu.SceneAccess = scene;
 
         var instruction = Instruction(new() { ["TargetID"] = "cup-1" });
@@ -62,7 +63,7 @@ public class BlendReachMmuTests
 
         Assert.Equal(["start", "stroke_end", "end"], events.Select(e => e.Type).ToArray());
         Assert.All(events, e => Assert.Equal(instruction.ID, e.Reference));
-        var error = V3.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target);
+        var error = Vector3D.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target);
         Assert.True(error < 0.010, $"wrist {error * 1000:F1} mm from the target");
 
         // Joints the reach does not drive pass through unchanged: the left arm and the legs.
@@ -81,16 +82,16 @@ public class BlendReachMmuTests
         var library = mmu.Model!.Library;
         var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.3, 0.8);
         var scene = new MMIScene();
-        scene.Apply(new MSceneUpdate { AddedSceneObjects = [new MSceneObject("t", "Target", new MTransform("t", target.ToM(), new MQuaternion(0, 0, 0, 1)))] });
+        scene.Apply(new MSceneUpdate { AddedSceneObjects = [new MSceneObject("t", "Target", new MTransform("t", target.ToMVector3(), new MQuaternion(0, 0, 0, 1)))] });
         mmu.SceneAccess = scene;
         var (byName, _, _) = Run(mmu, Instruction(new() { ["GoalObjectName"] = "Target" }), rest);
-        Assert.True(V3.Distance(TestAvatars.Wrist(library.Skeleton, byName, ReachSide.Right), target) < 0.010);
+        Assert.True(Vector3D.Distance(TestAvatars.Wrist(library.Skeleton, byName, ReachSide.Right), target) < 0.010);
 
-        var constraint = new MConstraint("c") { GeometryConstraint = new MGeometryConstraint("") { ParentToConstraint = new MTransform("c", target.ToM(), new MQuaternion(0, 0, 0, 1)) } };
+        var constraint = new MConstraint("c") { GeometryConstraint = new MGeometryConstraint("") { ParentToConstraint = new MTransform("c", target.ToMVector3(), new MQuaternion(0, 0, 0, 1)) } };
         var instruction = Instruction([]);
         instruction.Constraints = [constraint];
         var (byConstraint, _, _) = Run(mmu, instruction, rest);
-        Assert.True(V3.Distance(TestAvatars.Wrist(library.Skeleton, byConstraint, ReachSide.Right), target) < 0.010);
+        Assert.True(Vector3D.Distance(TestAvatars.Wrist(library.Skeleton, byConstraint, ReachSide.Right), target) < 0.010);
     }
 
     [Fact]
@@ -98,9 +99,9 @@ public class BlendReachMmuTests
     {
         var (mmu, rest) = Create();
         var library = mmu.Model!.Library;
-        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.71, 0.33) + new V3(0.02, -0.015, 0.01);
+        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.71, 0.33) + new Vector3D(0.02, -0.015, 0.01);
         var (posture, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(target), ["Refine"] = "true" }), rest);
-        Assert.True(V3.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target) < 0.001);
+        Assert.True(Vector3D.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target) < 0.001);
     }
 
     [Fact]
@@ -109,7 +110,7 @@ public class BlendReachMmuTests
         var (mmu, rest) = Create();
         var library = mmu.Model!.Library;
         var reachable = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.5, 0.5);
-        var far = reachable + new V3(0, 1.2, 0);
+        var far = reachable + new Vector3D(0, 1.2, 0);
         var instruction = Instruction(new() { ["TargetPosition"] = Position(far) });
         var response = mmu.AssignInstruction(instruction, new MSimulationState(new MAvatarPostureValues("avatar", rest), new MAvatarPostureValues("avatar", rest)));
         Assert.False(response.Successful);
@@ -130,15 +131,15 @@ public class BlendReachMmuTests
         var mmu = new BlendReachMMU();
         Assert.True(mmu.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
         var library = mmu.Model!.Library;
-        var rest = TestAvatars.RestPosture(library, V3.Zero, 0);
+        var rest = TestAvatars.RestPosture(library, Vector3D.Zero, 0);
         var right = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.42, 0.77);
-        var left = new V3(-right.X, right.Y, right.Z);
+        var left = new Vector3D(-right.X, right.Y, right.Z);
         var (rp, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(right) }), rest);
         var (lp, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(left), ["Hand"] = "Left" }), rest);
         var rw = TestAvatars.Wrist(library.Skeleton, rp, ReachSide.Right);
         var lw = TestAvatars.Wrist(library.Skeleton, lp, ReachSide.Left);
-        Assert.True(V3.Distance(new V3(-rw.X, rw.Y, rw.Z), lw) < 1e-6, $"right {rw}, left {lw}");
-        Assert.True(V3.Distance(lw, left) < 0.010);
+        Assert.True(Vector3D.Distance(new Vector3D(-rw.X, rw.Y, rw.Z), lw) < 1e-6, $"right {rw}, left {lw}");
+        Assert.True(Vector3D.Distance(lw, left) < 0.010);
     }
 
     [Theory]
@@ -155,7 +156,7 @@ public class BlendReachMmuTests
         {
             var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, random.NextDouble(), random.NextDouble());
             var (posture, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(target) }), rest);
-            errors.Add(V3.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target));
+            errors.Add(Vector3D.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target));
         }
 
         Assert.True(errors.Average() < 0.010 && errors.Max() < 0.025, $"mean {errors.Average() * 1000:F1} mm, max {errors.Max() * 1000:F1} mm");
@@ -176,7 +177,7 @@ public class BlendReachMmuTests
         Assert.Equal(MMUs.BlendReach.Blending.BlendSpaceMode.FreeformCartesian, library.Space.Mode);
         var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.5, 0.5);
         var (posture, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(target) }), rest);
-        Assert.True(V3.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target) < 0.010);
+        Assert.True(Vector3D.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target) < 0.010);
     }
 
     [Fact]
@@ -239,7 +240,7 @@ public class CustomClipsTests
             Assert.True(shipped.Initialize(avatar, []).Successful);
             var a = custom.Model!.RightTable.Positions;
             var b = shipped.Model!.RightTable.Positions;
-            Assert.All(Enumerable.Range(0, a.Length).Where(k => k % 13 == 0), k => Assert.True(V3.Distance(a[k], b[k]) < 1e-5, $"entry {k}"));
+            Assert.All(Enumerable.Range(0, a.Length).Where(k => k % 13 == 0), k => Assert.True(Vector3D.Distance(a[k], b[k]) < 1e-5, $"entry {k}"));
         }
         finally
         {
@@ -256,7 +257,7 @@ public class CheckpointTests
         var mmu = new BlendReachMMU();
         Assert.True(mmu.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
         var library = mmu.Model!.Library;
-        var rest = TestAvatars.RestPosture(library, new V3(0.3, 0, 0.2), -20);
+        var rest = TestAvatars.RestPosture(library, new Vector3D(0.3, 0, 0.2), -20);
         var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Left, 0.6, 0.4);
         var instruction = new MInstruction("i1", "reach", "Pose/Reach")
         {
@@ -305,7 +306,7 @@ public class MotionQualityTests
         Assert.True(mmu.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
         var library = mmu.Model!.Library;
         var s = library.Skeleton;
-        var rest = TestAvatars.RestPosture(library, V3.Zero, 0);
+        var rest = TestAvatars.RestPosture(library, Vector3D.Zero, 0);
         var tpose = s.ToValues(s.NewPose());
         var random = new Random(23);
         for (var k = 0; k < 6; k++)
@@ -319,9 +320,9 @@ public class MotionQualityTests
             var start = k < 3 ? tpose : rest;
             var initial = new MAvatarPostureValues("avatar", start);
             Assert.True(mmu.AssignInstruction(instruction, new MSimulationState(initial, initial)).Successful);
-            var gp = new V3[s.Count];
-            var previous = new Q[s.Count];
-            var current = new Q[s.Count];
+            var gp = new Vector3D[s.Count];
+            var previous = new QuaternionD[s.Count];
+            var current = new QuaternionD[s.Count];
             s.Forward(s.FromValues(start), gp, previous);
             var posture = start;
             var ended = false;
@@ -332,7 +333,7 @@ public class MotionQualityTests
                 s.Forward(s.FromValues(posture), gp, current);
                 for (var j = 0; j < s.Count; j++)
                 {
-                    var turn = Q.Angle(previous[j], current[j]) * 180 / Math.PI;
+                    var turn = QuaternionD.AngleRadians(previous[j], current[j]) * 180 / Math.PI;
                     Assert.True(turn <= 10, $"reach {k}: {s.Ids[j]} turned {turn:F1} degrees at step {step}");
                 }
 
@@ -341,7 +342,7 @@ public class MotionQualityTests
             }
 
             Assert.True(ended);
-            Assert.True(V3.Distance(TestAvatars.Wrist(s, posture, side), target) < 0.010);
+            Assert.True(Vector3D.Distance(TestAvatars.Wrist(s, posture, side), target) < 0.010);
         }
     }
 
@@ -351,7 +352,7 @@ public class MotionQualityTests
         var mmu = new BlendReachMMU();
         Assert.True(mmu.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
         var library = mmu.Model!.Library;
-        var rest = TestAvatars.RestPosture(library, V3.Zero, 0);
+        var rest = TestAvatars.RestPosture(library, Vector3D.Zero, 0);
         var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.5, 0.5);
         var position = FormattableString.Invariant($"{target.X:R},{target.Y:R},{target.Z:R}");
         var initial = new MAvatarPostureValues("avatar", rest);

@@ -1,3 +1,4 @@
+using MMICSharp.Common.Numerics;
 using MMUs.BlendReach;
 using MMUs.BlendReach.Kinematics;
 using MMUs.BlendReach.Table;
@@ -33,8 +34,8 @@ public class TableTests
         for (var k = 0; k < 3000; k++)
         {
             var q = k % 2 == 0
-                ? table.Positions[random.Next(table.Count)] + (new V3(random.NextDouble() - 0.5, random.NextDouble() - 0.5, random.NextDouble() - 0.5) * 0.1)
-                : new V3((random.NextDouble() * 2) - 1, (random.NextDouble() * 2) - 0.5, (random.NextDouble() * 2) - 1);
+                ? table.Positions[random.Next(table.Count)] + (new Vector3D(random.NextDouble() - 0.5, random.NextDouble() - 0.5, random.NextDouble() - 0.5) * 0.1)
+                : new Vector3D((random.NextDouble() * 2) - 1, (random.NextDouble() * 2) - 0.5, (random.NextDouble() * 2) - 1);
             var fast = table.Nearest(q);
             var scan = table.NearestByScan(q);
             Assert.Equal(scan.Distance, fast.Distance, 15);
@@ -69,7 +70,7 @@ public class TableTests
         var mirrored = ReachTable.Build(library, ReachSide.Right).Mirrored();
         for (var k = 0; k < left.Count; k += 7)
         {
-            Assert.True(V3.Distance(left.Positions[k], mirrored.Positions[k]) < 1e-6, $"entry {k}: {left.Positions[k]} vs {mirrored.Positions[k]}");
+            Assert.True(Vector3D.Distance(left.Positions[k], mirrored.Positions[k]) < 1e-6, $"entry {k}: {left.Positions[k]} vs {mirrored.Positions[k]}");
         }
     }
 

@@ -1,4 +1,5 @@
 using MMICSharp.Common;
+using MMICSharp.Common.Numerics;
 using MMIStandard;
 using MMUs.BlendReach;
 using MMUs.BlendReach.Blending;
@@ -18,7 +19,7 @@ internal static class TestAvatars
     public static ClipLibrary Library => LazyLibrary.Value;
 
     /// <summary>Both arms at rest (each arm's idle frame), the avatar placed and turned in the scene.</summary>
-    public static List<double> RestPosture(ClipLibrary library, V3 position, double yawDegrees)
+    public static List<double> RestPosture(ClipLibrary library, Vector3D position, double yawDegrees)
     {
         var pose = library.Right[0].Frames[0].Clone();
         var left = library.Left[0].Frames[0];
@@ -30,17 +31,17 @@ internal static class TestAvatars
 
         var root = library.Skeleton[MJointType.Root];
         pose.Translation[root] = position;
-        pose.Rotation[root] = Q.AxisAngle(V3.UnitY, yawDegrees * Math.PI / 180);
+        pose.Rotation[root] = QuaternionD.FromAxisAngleRadians(Vector3D.UnitY, yawDegrees * Math.PI / 180);
         return library.Skeleton.ToValues(pose);
     }
 
     /// <summary>The world position the wrist of <paramref name="side"/> reaches with blend parameters (u, v) from the posture.</summary>
-    public static V3 ReachableTarget(ClipLibrary library, List<double> posture, ReachSide side, double u, double v)
+    public static Vector3D ReachableTarget(ClipLibrary library, List<double> posture, ReachSide side, double u, double v)
     {
         var s = library.Skeleton;
         var pose = s.FromValues(posture);
-        var gp = new V3[s.Count];
-        var gr = new Q[s.Count];
+        var gp = new Vector3D[s.Count];
+        var gr = new QuaternionD[s.Count];
         s.Forward(pose, gp, gr);
         var arm = library.Arm(side);
         var body = arm.BodyAxes(pose, out _);
@@ -49,10 +50,10 @@ internal static class TestAvatars
         return gp[arm.Pelvis] + (body * arm.WristInPelvisFrame(reach));
     }
 
-    public static V3 Wrist(SkeletonModel s, List<double> posture, ReachSide side)
+    public static Vector3D Wrist(SkeletonModel s, List<double> posture, ReachSide side)
     {
-        var gp = new V3[s.Count];
-        var gr = new Q[s.Count];
+        var gp = new Vector3D[s.Count];
+        var gr = new QuaternionD[s.Count];
         s.Forward(s.FromValues(posture), gp, gr);
         return gp[s[side == ReachSide.Left ? MJointType.LeftWrist : MJointType.RightWrist]];
     }

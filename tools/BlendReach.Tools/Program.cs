@@ -1,5 +1,6 @@
 using System.Diagnostics;
 using MMICSharp.Common;
+using MMICSharp.Common.Numerics;
 using MMICSharp.Skeleton.Bvh;
 using MMUs.BlendReach;
 using MMUs.BlendReach.Blending;
@@ -77,15 +78,15 @@ internal static class Program
         var spec = ReachClipSpec.Defaults.First(c => c.Name == name);
         var frames = synthesizer.Synthesize(spec);
         var arm = new ArmChain(skeleton, ReachSide.Right);
-        var gp = new V3[skeleton.Count];
-        var a = new Q[skeleton.Count];
-        var b = new Q[skeleton.Count];
+        var gp = new Vector3D[skeleton.Count];
+        var a = new QuaternionD[skeleton.Count];
+        var b = new QuaternionD[skeleton.Count];
         skeleton.Forward(frames[0], gp, a);
         for (var f = 1; f < frames.Count; f++)
         {
             skeleton.Forward(frames[f], gp, b);
-            double T(int j) => Q.Angle(a[j], b[j]) * 180 / Math.PI;
-            Console.WriteLine($"{f,3} shoulder {T(arm.Shoulder),6:F2} elbow {T(arm.Elbow),6:F2} wrist {T(arm.Wrist),6:F2}  local elbow {Q.Angle(frames[f - 1].Rotation[arm.Elbow], frames[f].Rotation[arm.Elbow]) * 180 / Math.PI,6:F2}");
+            double T(int j) => QuaternionD.AngleRadians(a[j], b[j]) * 180 / Math.PI;
+            Console.WriteLine($"{f,3} shoulder {T(arm.Shoulder),6:F2} elbow {T(arm.Elbow),6:F2} wrist {T(arm.Wrist),6:F2}  local elbow {QuaternionD.AngleRadians(frames[f - 1].Rotation[arm.Elbow], frames[f].Rotation[arm.Elbow]) * 180 / Math.PI,6:F2}");
             (a, b) = (b, a);
         }
     }
@@ -103,9 +104,9 @@ internal static class Program
             Console.WriteLine($"{clip.Name,-14} ({clip.BlendX:F3},{clip.BlendY:F3}) wrist {p.X:F3} {p.Y:F3} {p.Z:F3}  {clip.Duration:F2}s");
         }
 
-        var gp = new V3[library.Skeleton.Count];
-        var a = new Q[library.Skeleton.Count];
-        var b = new Q[library.Skeleton.Count];
+        var gp = new Vector3D[library.Skeleton.Count];
+        var a = new QuaternionD[library.Skeleton.Count];
+        var b = new QuaternionD[library.Skeleton.Count];
         foreach (var clip in library.Right.Concat(library.Left))
         {
             var worst = (Turn: 0.0, Joint: "", Frame: 0);
@@ -115,7 +116,7 @@ internal static class Program
                 library.Skeleton.Forward(clip.Frames[f], gp, b);
                 for (var j = 0; j < library.Skeleton.Count; j++)
                 {
-                    var t = Q.Angle(a[j], b[j]) * 180 / Math.PI;
+                    var t = QuaternionD.AngleRadians(a[j], b[j]) * 180 / Math.PI;
                     if (t > worst.Turn)
                     {
                         worst = (t, library.Skeleton.Ids[j], f);
@@ -134,7 +135,7 @@ internal static class Program
         {
             for (var j = 0; j < 100; j++)
             {
-                var d = Math.Max(V3.Distance(table.At(i, j), table.At(i + 1, j)), V3.Distance(table.At(i, j), table.At(i, j + 1)));
+                var d = Math.Max(Vector3D.Distance(table.At(i, j), table.At(i + 1, j)), Vector3D.Distance(table.At(i, j), table.At(i, j + 1)));
                 sum += d;
                 max = Math.Max(max, d);
             }

@@ -1,4 +1,5 @@
 using MMICSharp.Common;
+using MMICSharp.Common.Numerics;
 using MMUs.BlendReach.Blending;
 using MMUs.BlendReach.Kinematics;
 using MMUs.BlendReach.Table;
@@ -25,8 +26,8 @@ internal static class ReachPicture
             idle.Rotation[j] = leftIdle.Rotation[j];
         }
 
-        var gp = new V3[skeleton.Count];
-        var gr = new Q[skeleton.Count];
+        var gp = new Vector3D[skeleton.Count];
+        var gr = new QuaternionD[skeleton.Count];
         skeleton.Forward(idle, gp, gr);
         var pelvis = gp[skeleton[MMIStandard.MJointType.PelvisCentre]];
 
@@ -52,7 +53,7 @@ internal static class ReachPicture
         Console.WriteLine($"Wrote {output} ({table.Count} table points)");
     }
 
-    private static Plot Draw(ReachTable table, SkeletonModel skeleton, V3[] gp, V3 pelvis, Func<V3, double> x, Func<V3, double> y, string title, string xLabel, string yLabel)
+    private static Plot Draw(ReachTable table, SkeletonModel skeleton, Vector3D[] gp, Vector3D pelvis, Func<Vector3D, double> x, Func<Vector3D, double> y, string title, string xLabel, string yLabel)
     {
         var plot = new Plot();
 

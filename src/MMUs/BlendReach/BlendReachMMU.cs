@@ -1,6 +1,7 @@
 using System.Globalization;
 using MMICSharp.Common;
 using MMICSharp.Common.Attributes;
+using MMICSharp.Common.Numerics;
 using MMIStandard;
 using MMUs.BlendReach.Blending;
 using MMUs.BlendReach.Kinematics;
@@ -34,7 +35,7 @@ public sealed class BlendReachMMU : MMUBase
     /// <summary>Default time the hand stays at the target before <c>end</c>, seconds.</summary>
     public const double DefaultHoldDuration = 0.5;
 
-    private static readonly V3 NoError = V3.Zero;
+    private static readonly Vector3D NoError = Vector3D.Zero;
 
     private ReachModel? _model;
     private SkeletonModel? _skeleton;
@@ -153,7 +154,7 @@ public sealed class BlendReachMMU : MMUBase
         // the blend-in so its minimum-jerk peak (1.875 × the mean speed) stays within the clips' speed limit.
         var start = pose.Clone();
         blender.Evaluate(plan.Weights, 0, start);
-        var gap = arm.Driven.Max(j => Q.Angle(pose.Rotation[j], start.Rotation[j])) * 180 / Math.PI;
+        var gap = arm.Driven.Max(j => QuaternionD.AngleRadians(pose.Rotation[j], start.Rotation[j])) * 180 / Math.PI;
         options = options with { BlendInDuration = Math.Max(options.BlendInDuration, 1.875 * gap / ClipBlender.MaxAngularSpeed) };
         var duration = Math.Max(blender.Duration(plan.Weights), options.BlendInDuration);
         _active = new Active(instruction.ID, plan, options, pose, duration, correction);
@@ -317,9 +318,9 @@ public sealed class BlendReachMMU : MMUBase
             return new MBoolResponse(true);
         }
 
-        var plan = new ReachPlan(state.Side, state.U, state.V, state.Weights, state.NearestDistance, state.NearestIndex, new V3(state.Target[0], state.Target[1], state.Target[2]));
+        var plan = new ReachPlan(state.Side, state.U, state.V, state.Weights, state.NearestDistance, state.NearestIndex, new Vector3D(state.Target[0], state.Target[1], state.Target[2]));
         var options = new ReachOptions { Side = state.Side, Interpolate = state.Interpolate, Refine = state.Refine, BlendInDuration = state.BlendInDuration, HoldDuration = state.HoldDuration };
-        _active = new Active(state.InstructionId, plan, options, _skeleton.FromValues(state.Start), state.Duration, new V3(state.Correction[0], state.Correction[1], state.Correction[2]))
+        _active = new Active(state.InstructionId, plan, options, _skeleton.FromValues(state.Start), state.Duration, new Vector3D(state.Correction[0], state.Correction[1], state.Correction[2]))
         {
             Elapsed = state.Elapsed,
             Started = state.Started,
@@ -341,8 +342,8 @@ public sealed class BlendReachMMU : MMUBase
         if (active.Options.Refine && active.Correction.LengthSquared > 0)
         {
             // Fold the final error in gradually, so the correction is a small drift along the reach, not a jump.
-            var gp = new V3[s.Count];
-            var gr = new Q[s.Count];
+            var gp = new Vector3D[s.Count];
+            var gr = new QuaternionD[s.Count];
             s.Forward(reach, gp, gr);
             var body = arm.BodyAxes(reach, out _);
             var target = gp[arm.Wrist] + (body * (active.Correction * ReachSynthesizer.MinimumJerk(phase)));
@@ -352,8 +353,8 @@ public sealed class BlendReachMMU : MMUBase
         var blendIn = active.Options.BlendInDuration <= 0 ? 1 : ReachSynthesizer.MinimumJerk(active.Elapsed / active.Options.BlendInDuration);
         foreach (var j in arm.Driven)
         {
-            pose.Rotation[j] = Q.Slerp(active.Start.Rotation[j], reach.Rotation[j], blendIn);
-            pose.Translation[j] = V3.Lerp(active.Start.Translation[j], reach.Translation[j], blendIn);
+            pose.Rotation[j] = QuaternionD.Slerp(active.Start.Rotation[j], reach.Rotation[j], blendIn);
+            pose.Translation[j] = Vector3D.Lerp(active.Start.Translation[j], reach.Translation[j], blendIn);
         }
     }
 
@@ -365,8 +366,8 @@ public sealed class BlendReachMMU : MMUBase
         }
 
         var pose = _skeleton!.FromValues(posture);
-        var gp = new V3[_skeleton.Count];
-        var gr = new Q[_skeleton.Count];
+        var gp = new Vector3D[_skeleton.Count];
+        var gr = new QuaternionD[_skeleton.Count];
         _skeleton.Forward(pose, gp, gr);
         var arm = _model!.Library.Arm(options.Side);
         var body = arm.BodyAxes(pose, out _);
@@ -382,10 +383,10 @@ public sealed class BlendReachMMU : MMUBase
         return plan;
     }
 
-    private bool TryResolveTarget(MInstruction instruction, out V3 target, out string error)
+    private bool TryResolveTarget(MInstruction instruction, out Vector3D target, out string error)
     {
         var properties = instruction.Properties ?? [];
-        target = V3.Zero;
+        target = Vector3D.Zero;
         error = string.Empty;
         if (properties.TryGetValue(TargetPositionProperty, out var text))
         {
@@ -397,14 +398,14 @@ public sealed class BlendReachMMU : MMUBase
             }
 
             var v = parts.Select(p => double.Parse(p, NumberStyles.Float, CultureInfo.InvariantCulture)).ToArray();
-            target = new V3(v[0], v[1], v[2]);
+            target = new Vector3D(v[0], v[1], v[2]);
             return true;
         }
 
         var constraint = instruction.Constraints?.FirstOrDefault(c => c?.GeometryConstraint?.ParentToConstraint?.Position != null);
         if (constraint?.GeometryConstraint is { } geometry)
         {
-            var local = V3.From(geometry.ParentToConstraint.Position);
+            var local = Vector3D.From(geometry.ParentToConstraint.Position);
             if (string.IsNullOrEmpty(geometry.ParentObjectID))
             {
                 target = local;
@@ -418,7 +419,7 @@ public sealed class BlendReachMMU : MMUBase
                 return false;
             }
 
-            target = V3.From(parent.Position) + ((parent.Rotation is null ? Q.Identity : Q.From(parent.Rotation)) * local);
+            target = Vector3D.From(parent.Position) + ((parent.Rotation is null ? QuaternionD.Identity : QuaternionD.From(parent.Rotation)) * local);
             return true;
         }
 
@@ -444,7 +445,7 @@ public sealed class BlendReachMMU : MMUBase
 
         if (sceneObject?.Transform?.Position is { } position)
         {
-            target = V3.From(position);
+            target = Vector3D.From(position);
             return true;
         }
 
@@ -581,7 +582,7 @@ public sealed class BlendReachMMU : MMUBase
         public List<double>? LastPosture { get; set; }
     }
 
-    private sealed class Active(string instructionId, ReachPlan plan, ReachOptions options, Pose start, double duration, V3 correction)
+    private sealed class Active(string instructionId, ReachPlan plan, ReachOptions options, Pose start, double duration, Vector3D correction)
     {
         public string InstructionId { get; } = instructionId;
 
@@ -593,7 +594,7 @@ public sealed class BlendReachMMU : MMUBase
 
         public double Duration { get; } = Math.Max(duration, 1e-3);
 
-        public V3 Correction { get; } = correction;
+        public Vector3D Correction { get; } = correction;
 
         public double Elapsed { get; set; }
 

@@ -1,4 +1,5 @@
 using System.Diagnostics;
+using MMICSharp.Common.Numerics;
 using MMIStandard;
 using MMUs.BlendReach.Blending;
 using MMUs.BlendReach.Kinematics;
@@ -7,7 +8,7 @@ using MMUs.BlendReach.Table;
 namespace MMUs.BlendReach;
 
 /// <summary>What a target resolves to: blend parameters and weights, and how far the table is from the target.</summary>
-internal sealed record ReachPlan(ReachSide Side, double U, double V, double[] Weights, double NearestDistance, int NearestIndex, V3 TargetInPelvis);
+internal sealed record ReachPlan(ReachSide Side, double U, double V, double[] Weights, double NearestDistance, int NearestIndex, Vector3D TargetInPelvis);
 
 /// <summary>Clips and lookup tables of both arms for one avatar.</summary>
 internal sealed class ReachModel
@@ -64,7 +65,7 @@ internal sealed class ReachModel
     }
 
     /// <summary>Where the wrist ends up (pelvis frame) for blend parameters (u, v).</summary>
-    public V3 WristAt(ReachSide side, double u, double v)
+    public Vector3D WristAt(ReachSide side, double u, double v)
     {
         var weights = Library.Space.Weights(u, v);
         (side == ReachSide.Left ? _leftChain : _rightChain).Evaluate(weights, 1, _scratch);
@@ -76,7 +77,7 @@ internal sealed class ReachModel
     /// <remarks>The polish matters where the table's bilinear patches fit the blend poorly: near the idle clip the
     /// polar blend changes direction fastest, and a grid cell there can be centimetres across. A few Gauss–Newton
     /// steps on the blend itself (finite differences, each step a handful of blend evaluations) close that gap.</remarks>
-    public ReachPlan Plan(V3 targetInPelvis, ReachSide side, bool interpolate, bool polish = true)
+    public ReachPlan Plan(Vector3D targetInPelvis, ReachSide side, bool interpolate, bool polish = true)
     {
         var table = Table(side);
         var (index, distance) = table.Nearest(targetInPelvis);
@@ -95,7 +96,7 @@ internal sealed class ReachModel
         return new ReachPlan(side, u, v, weights, distance, index, targetInPelvis);
     }
 
-    private (double U, double V) Polish(ReachSide side, V3 target, double u, double v)
+    private (double U, double V) Polish(ReachSide side, Vector3D target, double u, double v)
     {
         const double tolerance = 2e-4;
         const double h = 1e-4;
@@ -108,17 +109,17 @@ internal sealed class ReachModel
             var du = (WristAt(side, u + hu, v) - p) / hu;
             var dv = (WristAt(side, u, v + hv) - p) / hv;
             var e = target - p;
-            var a = V3.Dot(du, du);
-            var b = V3.Dot(du, dv);
-            var c = V3.Dot(dv, dv);
+            var a = Vector3D.Dot(du, du);
+            var b = Vector3D.Dot(du, dv);
+            var c = Vector3D.Dot(dv, dv);
             var det = (a * c) - (b * b);
             if (Math.Abs(det) < 1e-18)
             {
                 break;
             }
 
-            var su = ((c * V3.Dot(du, e)) - (b * V3.Dot(dv, e))) / det;
-            var sv = ((a * V3.Dot(dv, e)) - (b * V3.Dot(du, e))) / det;
+            var su = ((c * Vector3D.Dot(du, e)) - (b * Vector3D.Dot(dv, e))) / det;
+            var sv = ((a * Vector3D.Dot(dv, e)) - (b * Vector3D.Dot(du, e))) / det;
 
             // Accept only steps that help, halving them otherwise: the blend is only piecewise smooth.
             var improved = false;
@@ -152,7 +153,7 @@ internal sealed class ReachModel
             var qa = sa.OffsetRotation[ia];
             var qb = sb.OffsetRotation[ib];
             var same = Math.Abs(qa.X - qb.X) < 1e-12 && Math.Abs(qa.Y - qb.Y) < 1e-12 && Math.Abs(qa.Z - qb.Z) < 1e-12 && Math.Abs(qa.W - qb.W) < 1e-12;
-            if (V3.Distance(sa.Offset[ia], sb.Offset[ib]) > 1e-9 || !same)
+            if (Vector3D.Distance(sa.Offset[ia], sb.Offset[ib]) > 1e-9 || !same)
             {
                 return false;
             }

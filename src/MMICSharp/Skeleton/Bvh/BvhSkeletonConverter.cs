@@ -1,4 +1,5 @@
 using MMICSharp.Common;
+using MMICSharp.Common.Numerics;
 using MMIStandard;
 
 namespace MMICSharp.Skeleton.Bvh;
@@ -47,8 +48,8 @@ public static class BvhSkeletonConverter
         options ??= new BvhConversionOptions();
         var s = new AvatarTree(avatar);
         var scale = options.UnitsPerMetre;
-        Vec Out(Vec v) => (options.RightHanded ? v.MirrorX() : v) * scale;
-        Quat OutQ(Quat q) => options.RightHanded ? q.MirrorX() : q;
+        Vector3D Out(Vector3D v) => (options.RightHanded ? v.MirrorX() : v) * scale;
+        QuaternionD OutQ(QuaternionD q) => options.RightHanded ? q.MirrorX() : q;
 
         var bvhJoints = new BvhJoint?[s.Count];
         BvhJoint? root = null;
@@ -92,8 +93,8 @@ public static class BvhSkeletonConverter
 
         var document = new BvhDocument(root!, frameTime);
         var order = root!.Flatten().Select(j => s.IndexOf(j.Name)).ToArray();
-        var gp = new Vec[s.Count];
-        var gr = new Quat[s.Count];
+        var gp = new Vector3D[s.Count];
+        var gr = new QuaternionD[s.Count];
         foreach (var posture in frames)
         {
             ArgumentNullException.ThrowIfNull(posture);
@@ -103,7 +104,7 @@ public static class BvhSkeletonConverter
             {
                 var p = s.Parent[i];
                 var delta = (gr[i] * s.ZeroRotation[i].Inverse).Normalized();
-                var parentDelta = p < 0 ? Quat.Identity : (gr[p] * s.ZeroRotation[p].Inverse).Normalized();
+                var parentDelta = p < 0 ? QuaternionD.Identity : (gr[p] * s.ZeroRotation[p].Inverse).Normalized();
                 var joint = bvhJoints[i]!;
                 if (joint.Channels.Contains(BvhChannel.Xposition))
                 {
@@ -172,16 +173,16 @@ public static class BvhSkeletonConverter
         }
 
         var inv = 1.0 / options.UnitsPerMetre;
-        Vec In(Vec v) => (options.RightHanded ? v.MirrorX() : v) * inv;
-        Quat InQ(Quat q) => options.RightHanded ? q.MirrorX() : q;
+        Vector3D In(Vector3D v) => (options.RightHanded ? v.MirrorX() : v) * inv;
+        QuaternionD InQ(QuaternionD q) => options.RightHanded ? q.MirrorX() : q;
 
         var result = new List<MAvatarPostureValues>(document.Frames.Count);
-        var bd = new Quat[joints.Count];
-        var bp = new Vec[joints.Count];
-        var disp = new Vec[joints.Count];
+        var bd = new QuaternionD[joints.Count];
+        var bp = new Vector3D[joints.Count];
+        var disp = new Vector3D[joints.Count];
         var hasPos = new bool[joints.Count];
-        var gr = new Quat[s.Count];
-        var gp = new Vec[s.Count];
+        var gr = new QuaternionD[s.Count];
+        var gp = new Vector3D[s.Count];
         foreach (var frame in document.Frames)
         {
             // BVH forward kinematics, in avatar axes and metres.
@@ -189,8 +190,8 @@ public static class BvhSkeletonConverter
             for (var k = 0; k < joints.Count; k++)
             {
                 var j = joints[k];
-                var pos = Vec.From(j.Offset);
-                var rot = Quat.Identity;
+                var pos = j.Offset.ToVector3D();
+                var rot = QuaternionD.Identity;
                 hasPos[k] = false;
                 foreach (var ch in j.Channels)
                 {
@@ -200,15 +201,15 @@ public static class BvhSkeletonConverter
                         case BvhChannel.Xposition: pos = pos with { X = v }; hasPos[k] = true; break;
                         case BvhChannel.Yposition: pos = pos with { Y = v }; hasPos[k] = true; break;
                         case BvhChannel.Zposition: pos = pos with { Z = v }; hasPos[k] = true; break;
-                        case BvhChannel.Xrotation: rot *= Quat.Axis(0, v); break;
-                        case BvhChannel.Yrotation: rot *= Quat.Axis(1, v); break;
-                        default: rot *= Quat.Axis(2, v); break;
+                        case BvhChannel.Xrotation: rot *= QuaternionD.FromCoordinateAxisDegrees(0, v); break;
+                        case BvhChannel.Yrotation: rot *= QuaternionD.FromCoordinateAxisDegrees(1, v); break;
+                        default: rot *= QuaternionD.FromCoordinateAxisDegrees(2, v); break;
                     }
                 }
 
                 var local = InQ(rot.Normalized());
                 var offset = In(pos);
-                disp[k] = In(pos - Vec.From(j.Offset));
+                disp[k] = In(pos - j.Offset.ToVector3D());
                 var p = parentOf[k];
                 bd[k] = p < 0 ? local : (bd[p] * local).Normalized();
                 bp[k] = p < 0 ? offset : bp[p] + (bd[p] * offset);
@@ -219,15 +220,15 @@ public static class BvhSkeletonConverter
             for (var i = 0; i < s.Count; i++)
             {
                 var p = s.Parent[i];
-                var pr = p < 0 ? Quat.Identity : gr[p];
-                var pp = p < 0 ? Vec.Zero : gp[p];
+                var pr = p < 0 ? QuaternionD.Identity : gr[p];
+                var pp = p < 0 ? Vector3D.Zero : gp[p];
                 var k = source[i];
-                var parentDelta = p < 0 ? Quat.Identity : (gr[p] * s.ZeroRotation[p].Inverse).Normalized();
+                var parentDelta = p < 0 ? QuaternionD.Identity : (gr[p] * s.ZeroRotation[p].Inverse).Normalized();
                 var delta = k >= 0 ? bd[k] : parentDelta;
                 var global = (delta * s.ZeroRotation[i]).Normalized();
                 var frameRot = pr * s.OffsetRotation[i];
                 var q = (frameRot.Inverse * global).Normalized();
-                var t = Vec.Zero;
+                var t = Vector3D.Zero;
                 if (k >= 0 && hasPos[k] && s.HasTranslation[i])
                 {
                     var world = parentOf[k] < 0 ? bp[k] - pp - (pr * s.Offset[i]) : bd[parentOf[k]] * disp[k];
@@ -275,8 +276,8 @@ public static class BvhSkeletonConverter
             Count = joints.Count;
             Ids = new string[Count];
             Parent = new int[Count];
-            Offset = new Vec[Count];
-            OffsetRotation = new Quat[Count];
+            Offset = new Vector3D[Count];
+            OffsetRotation = new QuaternionD[Count];
             HasTranslation = new bool[Count];
             HasRotation = new bool[Count];
             Children = new List<int>[Count];
@@ -299,8 +300,8 @@ public static class BvhSkeletonConverter
                     Children[Parent[i]].Add(i);
                 }
 
-                Offset[i] = Vec.From(j.Position);
-                OffsetRotation[i] = Quat.From(j.Rotation);
+                Offset[i] = j.Position is null ? Vector3D.Zero : Vector3D.From(j.Position);
+                OffsetRotation[i] = j.Rotation is null ? QuaternionD.Identity : QuaternionD.From(j.Rotation);
                 _byId[j.ID] = i;
                 _byType.TryAdd(j.Type, i);
                 _translationIndex[i] = -1;
@@ -321,8 +322,8 @@ public static class BvhSkeletonConverter
             }
 
             ValueCount = index;
-            ZeroPosition = new Vec[Count];
-            ZeroRotation = new Quat[Count];
+            ZeroPosition = new Vector3D[Count];
+            ZeroRotation = new QuaternionD[Count];
             Forward(null, ZeroPosition, ZeroRotation);
         }
 
@@ -336,17 +337,17 @@ public static class BvhSkeletonConverter
 
         public List<int>[] Children { get; }
 
-        public Vec[] Offset { get; }
+        public Vector3D[] Offset { get; }
 
-        public Quat[] OffsetRotation { get; }
+        public QuaternionD[] OffsetRotation { get; }
 
         public bool[] HasTranslation { get; }
 
         public bool[] HasRotation { get; }
 
-        public Vec[] ZeroPosition { get; }
+        public Vector3D[] ZeroPosition { get; }
 
-        public Quat[] ZeroRotation { get; }
+        public QuaternionD[] ZeroRotation { get; }
 
         public bool IsTip(int i) => !HasTranslation[i] && !HasRotation[i] && Children[i].Count == 0;
 
@@ -354,7 +355,7 @@ public static class BvhSkeletonConverter
 
         public int IndexOf(MJointType type) => _byType.TryGetValue(type, out var i) ? i : -1;
 
-        public void Forward(List<double>? values, Vec[] gp, Quat[] gr)
+        public void Forward(List<double>? values, Vector3D[] gp, QuaternionD[] gr)
         {
             if (values != null && values.Count < ValueCount)
             {
@@ -364,22 +365,22 @@ public static class BvhSkeletonConverter
             for (var i = 0; i < Count; i++)
             {
                 var p = Parent[i];
-                var pr = p < 0 ? Quat.Identity : gr[p];
-                var pp = p < 0 ? Vec.Zero : gp[p];
-                var q = Quat.Identity;
-                var t = Vec.Zero;
+                var pr = p < 0 ? QuaternionD.Identity : gr[p];
+                var pp = p < 0 ? Vector3D.Zero : gp[p];
+                var q = QuaternionD.Identity;
+                var t = Vector3D.Zero;
                 if (values != null)
                 {
                     if (_rotationIndex[i] >= 0)
                     {
                         var r = _rotationIndex[i];
-                        q = new Quat(values[r + 1], values[r + 2], values[r + 3], values[r]);
+                        q = new QuaternionD(values[r + 1], values[r + 2], values[r + 3], values[r]);
                     }
 
                     if (_translationIndex[i] >= 0)
                     {
                         var ti = _translationIndex[i];
-                        t = new Vec(values[ti], values[ti + 1], values[ti + 2]);
+                        t = new Vector3D(values[ti], values[ti + 1], values[ti + 2]);
                     }
                 }
 
@@ -389,7 +390,7 @@ public static class BvhSkeletonConverter
             }
         }
 
-        public void Write(List<double> values, int i, Quat q, Vec t)
+        public void Write(List<double> values, int i, QuaternionD q, Vector3D t)
         {
             if (_translationIndex[i] >= 0)
             {

@@ -1,5 +1,6 @@
 using System.Text.Json;
 using System.Text.Json.Serialization;
+using MMICSharp.Common.Numerics;
 using MMICSharp.Skeleton.Bvh;
 using MMIStandard;
 using MMUs.BlendReach.Kinematics;
@@ -88,9 +89,9 @@ internal sealed class ClipLibrary
 
     private static double PeakSpeed(SkeletonModel skeleton, ReachClip clip)
     {
-        var a = new Q[skeleton.Count];
-        var b = new Q[skeleton.Count];
-        var gp = new V3[skeleton.Count];
+        var a = new QuaternionD[skeleton.Count];
+        var b = new QuaternionD[skeleton.Count];
+        var gp = new Vector3D[skeleton.Count];
         var max = 0.0;
         skeleton.Forward(clip.Frames[0], gp, a);
         for (var f = 1; f < clip.Frames.Count; f++)
@@ -98,7 +99,7 @@ internal sealed class ClipLibrary
             skeleton.Forward(clip.Frames[f], gp, b);
             for (var j = 0; j < skeleton.Count; j++)
             {
-                max = Math.Max(max, Q.Angle(a[j], b[j]));
+                max = Math.Max(max, QuaternionD.AngleRadians(a[j], b[j]));
             }
 
             (a, b) = (b, a);

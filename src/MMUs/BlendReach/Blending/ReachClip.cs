@@ -1,3 +1,4 @@
+using MMICSharp.Common.Numerics;
 using MMUs.BlendReach.Kinematics;
 
 namespace MMUs.BlendReach.Blending;
@@ -70,8 +71,8 @@ internal sealed class ClipBlender
         foreach (var j in _joints)
         {
             var acc = 0.0;
-            var q = Q.Identity;
-            var tr = V3.Zero;
+            var q = QuaternionD.Identity;
+            var tr = Vector3D.Zero;
             for (var c = 0; c < _clips.Count; c++)
             {
                 var w = weights[c];
@@ -84,15 +85,15 @@ internal sealed class ClipBlender
                 var f = frame[c];
                 var a = frames[f];
                 var b = frames[Math.Min(f + 1, frames.Count - 1)];
-                var cq = fraction[c] == 0 ? a.Rotation[j] : fraction[c] == 1 ? b.Rotation[j] : Q.Slerp(a.Rotation[j], b.Rotation[j], fraction[c]);
-                var ct = V3.Lerp(a.Translation[j], b.Translation[j], fraction[c]);
+                var cq = fraction[c] == 0 ? a.Rotation[j] : fraction[c] == 1 ? b.Rotation[j] : QuaternionD.Slerp(a.Rotation[j], b.Rotation[j], fraction[c]);
+                var ct = Vector3D.Lerp(a.Translation[j], b.Translation[j], fraction[c]);
                 acc += w;
-                q = acc == w ? cq : Q.Slerp(q, cq, w / acc);
+                q = acc == w ? cq : QuaternionD.Slerp(q, cq, w / acc);
                 tr += ct * w;
             }
 
             into.Rotation[j] = q;
-            into.Translation[j] = acc > 0 ? tr / acc : V3.Zero;
+            into.Translation[j] = acc > 0 ? tr / acc : Vector3D.Zero;
         }
     }
 

@@ -1,3 +1,4 @@
+using MMICSharp.Common.Numerics;
 using MMIStandard;
 
 namespace MMUs.BlendReach.Kinematics;
@@ -27,13 +28,13 @@ internal sealed class ArmChain
         }
 
         Driven = [.. Spine, Shoulder, Elbow, Wrist, .. hand];
-        UpperLength = V3.Distance(skeleton.ZeroGlobalPosition[Shoulder], skeleton.ZeroGlobalPosition[Elbow]);
-        LowerLength = V3.Distance(skeleton.ZeroGlobalPosition[Elbow], skeleton.ZeroGlobalPosition[Wrist]);
+        UpperLength = Vector3D.Distance(skeleton.ZeroGlobalPosition[Shoulder], skeleton.ZeroGlobalPosition[Elbow]);
+        LowerLength = Vector3D.Distance(skeleton.ZeroGlobalPosition[Elbow], skeleton.ZeroGlobalPosition[Wrist]);
 
         // The elbow's hinge in the upper arm's own frame, from the zero posture (a T-pose): with the humerus in neutral
         // rotation, flexing the elbow brings the forearm forward (+Z), so the hinge is upper-arm direction × forward.
         var d0 = (skeleton.ZeroGlobalPosition[Elbow] - skeleton.ZeroGlobalPosition[Shoulder]).Normalized();
-        var hinge0 = V3.Cross(d0, V3.UnitZ).Normalized();
+        var hinge0 = Vector3D.Cross(d0, Vector3D.UnitZ).Normalized();
         HingeInUpperArm = skeleton.ZeroGlobalRotation[Shoulder].Inverse * hinge0;
         ChainToWrist = BuildChain(skeleton, Wrist);
     }
@@ -62,15 +63,15 @@ internal sealed class ArmChain
 
     public double LowerLength { get; }
 
-    public V3 HingeInUpperArm { get; }
+    public Vector3D HingeInUpperArm { get; }
 
     /// <summary>Wrist position in the pelvis frame (right, up, forward as in the zero posture), computed from the
     /// pelvis down the chain only (the table's hot path).</summary>
-    public V3 WristInPelvisFrame(Pose pose)
+    public Vector3D WristInPelvisFrame(Pose pose)
     {
         var s = Skeleton;
         var gr = BodyAxes(pose, out var pelvisRotation);
-        var gp = V3.Zero;
+        var gp = Vector3D.Zero;
         var rot = pelvisRotation;
         for (var k = 1; k < ChainToWrist.Length; k++)
         {
@@ -84,11 +85,11 @@ internal sealed class ArmChain
     }
 
     /// <summary>The pelvis' body axes <c>B = G_pelvis·G0_pelvis⁻¹</c> (right, up, forward are B·X, B·Y, B·Z).</summary>
-    public Q BodyAxes(Pose pose, out Q pelvisRotation)
+    public QuaternionD BodyAxes(Pose pose, out QuaternionD pelvisRotation)
     {
         var s = Skeleton;
         var root = s.Parent[Pelvis];
-        var rootRotation = root < 0 ? Q.Identity : s.OffsetRotation[root] * pose.Rotation[root];
+        var rootRotation = root < 0 ? QuaternionD.Identity : s.OffsetRotation[root] * pose.Rotation[root];
         pelvisRotation = rootRotation * s.OffsetRotation[Pelvis] * pose.Rotation[Pelvis];
         return pelvisRotation * s.ZeroGlobalRotation[Pelvis].Inverse;
     }
@@ -96,7 +97,7 @@ internal sealed class ArmChain
     /// <summary>Sets shoulder and elbow so the wrist reaches <paramref name="target"/> (world), with the elbow displaced
     /// from the shoulder–wrist line towards <paramref name="pole"/> (world direction). The wrist keeps its local
     /// rotation, so the hand follows the forearm. Targets out of reach are approached along the same line.</summary>
-    public void SolveIk(Pose pose, V3 target, V3 pole, V3[] gp, Q[] gr)
+    public void SolveIk(Pose pose, Vector3D target, Vector3D pole, Vector3D[] gp, QuaternionD[] gr)
     {
         var s = Skeleton;
         s.Forward(pose, gp, gr);
@@ -107,10 +108,10 @@ internal sealed class ArmChain
         var toTarget = target - shoulderPos;
         var d = Math.Clamp(toTarget.Length, Math.Abs(a - b) + 1e-6, (a + b) * 0.9999);
         var u = toTarget.Normalized();
-        var v = (pole - (u * V3.Dot(pole, u))).Normalized();
+        var v = (pole - (u * Vector3D.Dot(pole, u))).Normalized();
         if (v.LengthSquared < 0.5)
         {
-            v = V3.Cross(u, V3.UnitX).Normalized();
+            v = Vector3D.Cross(u, Vector3D.UnitX).Normalized();
         }
 
         var cosBeta = Math.Clamp(((a * a) + (d * d) - (b * b)) / (2 * a * d), -1, 1);
@@ -121,24 +122,24 @@ internal sealed class ArmChain
         var lowerDir = (wristPos - elbowPos).Normalized();
 
         // cross(upper, lower) = −cross(u, v)·(positive factor) for any bend, so this hinge never flips near a straight arm.
-        var hinge = -V3.Cross(u, v).Normalized();
+        var hinge = -Vector3D.Cross(u, v).Normalized();
 
         var shoulderFrame = parentRot * s.OffsetRotation[Shoulder];
-        var shoulderGlobal = Q.Align(shoulderFrame * V3.UnitY, shoulderFrame * HingeInUpperArm, upperDir, hinge) * shoulderFrame;
+        var shoulderGlobal = QuaternionD.Align(shoulderFrame * Vector3D.UnitY, shoulderFrame * HingeInUpperArm, upperDir, hinge) * shoulderFrame;
         pose.Rotation[Shoulder] = s.LocalFromGlobal(Shoulder, parentRot, shoulderGlobal);
         shoulderGlobal = shoulderFrame * pose.Rotation[Shoulder];
 
         var elbowFrame = shoulderGlobal * s.OffsetRotation[Elbow];
-        var elbowGlobal = Q.Align(elbowFrame * V3.UnitY, shoulderGlobal * HingeInUpperArm, lowerDir, hinge) * elbowFrame;
+        var elbowGlobal = QuaternionD.Align(elbowFrame * Vector3D.UnitY, shoulderGlobal * HingeInUpperArm, lowerDir, hinge) * elbowFrame;
         pose.Rotation[Elbow] = s.LocalFromGlobal(Elbow, shoulderGlobal, elbowGlobal);
     }
 
     /// <summary>The direction (world) in which the elbow currently sits off the shoulder–wrist line.</summary>
-    public V3 CurrentPole(V3[] gp)
+    public Vector3D CurrentPole(Vector3D[] gp)
     {
         var u = (gp[Wrist] - gp[Shoulder]).Normalized();
         var e = gp[Elbow] - gp[Shoulder];
-        return (e - (u * V3.Dot(e, u))).Normalized();
+        return (e - (u * Vector3D.Dot(e, u))).Normalized();
     }
 
     private static bool IsFinger(string name) =>

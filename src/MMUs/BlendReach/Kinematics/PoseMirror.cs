@@ -1,3 +1,4 @@
+using MMICSharp.Common.Numerics;
 namespace MMUs.BlendReach.Kinematics;
 
 /// <summary>Mirrors poses across the avatar's midplane (x = 0 of its zero posture): the left arm does what the right
@@ -7,8 +8,8 @@ internal sealed class PoseMirror
 {
     private readonly SkeletonModel _s;
     private readonly int[] _partner;
-    private readonly V3[] _gp;
-    private readonly Q[] _gr;
+    private readonly Vector3D[] _gp;
+    private readonly QuaternionD[] _gr;
 
     public PoseMirror(SkeletonModel skeleton)
     {
@@ -23,38 +24,38 @@ internal sealed class PoseMirror
             _partner[i] = p >= 0 ? p : i;
         }
 
-        _gp = new V3[skeleton.Count];
-        _gr = new Q[skeleton.Count];
+        _gp = new Vector3D[skeleton.Count];
+        _gr = new QuaternionD[skeleton.Count];
     }
 
     public Pose Mirror(Pose pose)
     {
         var s = _s;
         s.Forward(pose, _gp, _gr);
-        var delta = new Q[s.Count];
-        var shift = new V3[s.Count];
+        var delta = new QuaternionD[s.Count];
+        var shift = new Vector3D[s.Count];
         for (var i = 0; i < s.Count; i++)
         {
             var p = s.Parent[i];
-            var frame = (p < 0 ? Q.Identity : _gr[p]) * s.OffsetRotation[i];
+            var frame = (p < 0 ? QuaternionD.Identity : _gr[p]) * s.OffsetRotation[i];
             delta[i] = _gr[i] * s.ZeroGlobalRotation[i].Inverse;
             shift[i] = frame * pose.Translation[i];
         }
 
         var result = s.NewPose();
-        var gr = new Q[s.Count];
+        var gr = new QuaternionD[s.Count];
         for (var i = 0; i < s.Count; i++)
         {
             var m = _partner[i];
             var d = delta[m];
-            var mirrored = new Q(d.X, -d.Y, -d.Z, d.W);
+            var mirrored = new QuaternionD(d.X, -d.Y, -d.Z, d.W);
             var w = shift[m];
             var p = s.Parent[i];
-            var parentRotation = p < 0 ? Q.Identity : gr[p];
+            var parentRotation = p < 0 ? QuaternionD.Identity : gr[p];
             var global = (mirrored * s.ZeroGlobalRotation[i]).Normalized();
             result.Rotation[i] = s.LocalFromGlobal(i, parentRotation, global);
             gr[i] = parentRotation * s.OffsetRotation[i] * result.Rotation[i];
-            result.Translation[i] = (parentRotation * s.OffsetRotation[i]).Inverse * new V3(-w.X, w.Y, w.Z);
+            result.Translation[i] = (parentRotation * s.OffsetRotation[i]).Inverse * new Vector3D(-w.X, w.Y, w.Z);
         }
 
         return result;

@@ -1,3 +1,4 @@
+using MMICSharp.Common.Numerics;
 using MMIStandard;
 
 namespace MMUs.BlendReach.Kinematics;
@@ -19,8 +20,8 @@ internal sealed class SkeletonModel
         Ids = new string[Count];
         Types = new MJointType[Count];
         Parent = new int[Count];
-        Offset = new V3[Count];
-        OffsetRotation = new Q[Count];
+        Offset = new Vector3D[Count];
+        OffsetRotation = new QuaternionD[Count];
         TranslationIndex = new int[Count];
         RotationIndex = new int[Count];
         var index = 0;
@@ -35,8 +36,8 @@ internal sealed class SkeletonModel
                 throw new ArgumentException($"Joint {j.ID} names parent '{j.Parent}', which does not come before it.", nameof(description));
             }
 
-            Offset[i] = j.Position is null ? V3.Zero : V3.From(j.Position);
-            OffsetRotation[i] = j.Rotation is null ? Q.Identity : Q.From(j.Rotation);
+            Offset[i] = j.Position is null ? Vector3D.Zero : Vector3D.From(j.Position);
+            OffsetRotation[i] = j.Rotation is null ? QuaternionD.Identity : QuaternionD.From(j.Rotation);
             _byId[j.ID] = i;
             _byType.TryAdd(j.Type, i);
             TranslationIndex[i] = -1;
@@ -60,8 +61,8 @@ internal sealed class SkeletonModel
 
         ValueCount = index;
         var zero = NewPose();
-        ZeroGlobalRotation = new Q[Count];
-        ZeroGlobalPosition = new V3[Count];
+        ZeroGlobalRotation = new QuaternionD[Count];
+        ZeroGlobalPosition = new Vector3D[Count];
         Forward(zero, ZeroGlobalPosition, ZeroGlobalRotation);
     }
 
@@ -77,9 +78,9 @@ internal sealed class SkeletonModel
 
     public int[] Parent { get; }
 
-    public V3[] Offset { get; }
+    public Vector3D[] Offset { get; }
 
-    public Q[] OffsetRotation { get; }
+    public QuaternionD[] OffsetRotation { get; }
 
     /// <summary>PostureData index of the X translation channel, or −1 (the skeleton's layout is X, Y, Z then W, X, Y, Z).</summary>
     public int[] TranslationIndex { get; }
@@ -87,9 +88,9 @@ internal sealed class SkeletonModel
     /// <summary>PostureData index of the W rotation channel, or −1.</summary>
     public int[] RotationIndex { get; }
 
-    public Q[] ZeroGlobalRotation { get; }
+    public QuaternionD[] ZeroGlobalRotation { get; }
 
-    public V3[] ZeroGlobalPosition { get; }
+    public Vector3D[] ZeroGlobalPosition { get; }
 
     public bool Has(MJointType type) => _byType.ContainsKey(type);
 
@@ -99,13 +100,13 @@ internal sealed class SkeletonModel
 
     public Pose NewPose() => new(Count);
 
-    public void Forward(Pose pose, V3[] globalPosition, Q[] globalRotation)
+    public void Forward(Pose pose, Vector3D[] globalPosition, QuaternionD[] globalRotation)
     {
         for (var i = 0; i < Count; i++)
         {
             var p = Parent[i];
-            var gp = p < 0 ? Q.Identity : globalRotation[p];
-            var pp = p < 0 ? V3.Zero : globalPosition[p];
+            var gp = p < 0 ? QuaternionD.Identity : globalRotation[p];
+            var pp = p < 0 ? Vector3D.Zero : globalPosition[p];
             var frame = gp * OffsetRotation[i];
             globalRotation[i] = frame * pose.Rotation[i];
             globalPosition[i] = (gp * Offset[i]) + (frame * pose.Translation[i]) + pp;
@@ -113,7 +114,7 @@ internal sealed class SkeletonModel
     }
 
     /// <summary>Global position of one joint only, walking its ancestor chain (cheaper than a full pass).</summary>
-    public V3 GlobalPosition(Pose pose, int joint, Span<int> scratch)
+    public Vector3D GlobalPosition(Pose pose, int joint, Span<int> scratch)
     {
         var n = 0;
         for (var j = joint; j >= 0; j = Parent[j])
@@ -121,8 +122,8 @@ internal sealed class SkeletonModel
             scratch[n++] = j;
         }
 
-        var gr = Q.Identity;
-        var gp = V3.Zero;
+        var gr = QuaternionD.Identity;
+        var gp = Vector3D.Zero;
         for (var k = n - 1; k >= 0; k--)
         {
             var i = scratch[k];
@@ -147,13 +148,13 @@ internal sealed class SkeletonModel
             if (TranslationIndex[i] >= 0)
             {
                 var t = TranslationIndex[i];
-                pose.Translation[i] = new V3(values[t], values[t + 1], values[t + 2]);
+                pose.Translation[i] = new Vector3D(values[t], values[t + 1], values[t + 2]);
             }
 
             if (RotationIndex[i] >= 0)
             {
                 var r = RotationIndex[i];
-                pose.Rotation[i] = new Q(values[r + 1], values[r + 2], values[r + 3], values[r]);
+                pose.Rotation[i] = new QuaternionD(values[r + 1], values[r + 2], values[r + 3], values[r]);
             }
         }
 
@@ -193,7 +194,7 @@ internal sealed class SkeletonModel
 
     /// <summary>The local rotation that gives joint <paramref name="joint"/> the global rotation <paramref name="global"/>
     /// under a parent with global rotation <paramref name="parentGlobal"/>: <c>q = R⁻¹·G_p⁻¹·G</c>.</summary>
-    public Q LocalFromGlobal(int joint, Q parentGlobal, Q global) => (OffsetRotation[joint].Inverse * parentGlobal.Inverse * global).Normalized();
+    public QuaternionD LocalFromGlobal(int joint, QuaternionD parentGlobal, QuaternionD global) => (OffsetRotation[joint].Inverse * parentGlobal.Inverse * global).Normalized();
 
     private static void ValidateChannels(MJoint joint, List<MChannel> channels)
     {
@@ -218,14 +219,14 @@ internal sealed class Pose
 {
     public Pose(int count)
     {
-        Rotation = new Q[count];
-        Translation = new V3[count];
-        Array.Fill(Rotation, Q.Identity);
+        Rotation = new QuaternionD[count];
+        Translation = new Vector3D[count];
+        Array.Fill(Rotation, QuaternionD.Identity);
     }
 
-    public Q[] Rotation { get; }
+    public QuaternionD[] Rotation { get; }
 
-    public V3[] Translation { get; }
+    public Vector3D[] Translation { get; }
 
     public Pose Clone()
     {

@@ -1,3 +1,4 @@
+using MMICSharp.Common.Numerics;
 using MMUs.BlendReach.Kinematics;
 
 namespace MMUs.BlendReach.Synthesis;
@@ -13,15 +14,15 @@ internal sealed class ReachSynthesizer
 
     private readonly SkeletonModel _skeleton;
     private readonly ArmChain _arm;
-    private readonly V3[] _gp;
-    private readonly Q[] _gr;
+    private readonly Vector3D[] _gp;
+    private readonly QuaternionD[] _gr;
 
     public ReachSynthesizer(SkeletonModel skeleton)
     {
         _skeleton = skeleton;
         _arm = new ArmChain(skeleton, ReachSide.Right);
-        _gp = new V3[skeleton.Count];
-        _gr = new Q[skeleton.Count];
+        _gp = new Vector3D[skeleton.Count];
+        _gr = new QuaternionD[skeleton.Count];
     }
 
     /// <summary>Minimum-jerk progress 10τ³ − 15τ⁴ + 6τ⁵: zero velocity and acceleration at both ends.</summary>
@@ -54,9 +55,9 @@ internal sealed class ReachSynthesizer
     /// <summary>The largest change of any joint's global rotation between two consecutive frames, in degrees.</summary>
     public double MaxTurnDegrees(IReadOnlyList<Pose> frames)
     {
-        var a = new Q[_skeleton.Count];
-        var b = new Q[_skeleton.Count];
-        var gp = new V3[_skeleton.Count];
+        var a = new QuaternionD[_skeleton.Count];
+        var b = new QuaternionD[_skeleton.Count];
+        var gp = new Vector3D[_skeleton.Count];
         var max = 0.0;
         _skeleton.Forward(frames[0], gp, a);
         for (var f = 1; f < frames.Count; f++)
@@ -64,7 +65,7 @@ internal sealed class ReachSynthesizer
             _skeleton.Forward(frames[f], gp, b);
             for (var j = 0; j < _skeleton.Count; j++)
             {
-                max = Math.Max(max, Q.Angle(a[j], b[j]) * 180 / Math.PI);
+                max = Math.Max(max, QuaternionD.AngleRadians(a[j], b[j]) * 180 / Math.PI);
             }
 
             (a, b) = (b, a);
@@ -79,14 +80,14 @@ internal sealed class ReachSynthesizer
         var count = (int)Math.Round(spec.DurationSeconds * FrameRate) + 1;
         var armLength = _arm.UpperLength + _arm.LowerLength;
         var shoulder0 = _skeleton.ZeroGlobalPosition[_arm.Shoulder];
-        var rest = shoulder0 + (new V3(0.05, -0.965, 0.07) * armLength);
+        var rest = shoulder0 + (new Vector3D(0.05, -0.965, 0.07) * armLength);
         var az = spec.AzimuthDegrees * Math.PI / 180;
         var el = spec.ElevationDegrees * Math.PI / 180;
-        var direction = new V3(Math.Sin(az) * Math.Cos(el), Math.Sin(el), Math.Cos(az) * Math.Cos(el));
+        var direction = new Vector3D(Math.Sin(az) * Math.Cos(el), Math.Sin(el), Math.Cos(az) * Math.Cos(el));
         var goal = spec.IsIdle ? rest : shoulder0 + (direction * (spec.ReachFraction * armLength));
 
         // Bow the path away from the body so reaches across and behind do not cut through the hip.
-        var outward = new V3(1, 0.2, spec.AzimuthDegrees > 100 ? -0.3 : 0.2).Normalized();
+        var outward = new Vector3D(1, 0.2, spec.AzimuthDegrees > 100 ? -0.3 : 0.2).Normalized();
         // The elbow's swivel is measured from a reference carried along with the arm direction (parallel transport from
         // one base direction), which is smooth everywhere except straight across the back, where a right arm never
         // points; the swivel angle is interpolated between the natural elbow directions at the start and the end.
@@ -119,14 +120,14 @@ internal sealed class ReachSynthesizer
             var wrist = arc + (outward * (0.03 * Math.Sin(Math.PI * s) * (spec.IsIdle ? 0 : 1)));
             _skeleton.Forward(pose, _gp, _gr);
             var u = (wrist - _gp[_arm.Shoulder]).Normalized();
-            var pole = Q.AxisAngle(u, swivelStart + ((swivelEnd - swivelStart) * s)) * ReferencePole(u);
+            var pole = QuaternionD.FromAxisAngleRadians(u, swivelStart + ((swivelEnd - swivelStart) * s)) * ReferencePole(u);
             _arm.SolveIk(pose, wrist, pole, _gp, _gr);
 
             // A slight wrist extension as the hand approaches, as when preparing to grasp.
             _skeleton.Forward(pose, _gp, _gr);
             var wristFrame = _gr[_arm.Elbow] * _skeleton.OffsetRotation[_arm.Wrist];
             var hinge = _gr[_arm.Shoulder] * _arm.HingeInUpperArm;
-            var extension = Q.AxisAngle(hinge, -0.25 * s);
+            var extension = QuaternionD.FromAxisAngleRadians(hinge, -0.25 * s);
             pose.Rotation[_arm.Wrist] = _skeleton.LocalFromGlobal(_arm.Wrist, _gr[_arm.Elbow], extension * wristFrame);
             frames.Add(pose);
         }
@@ -134,12 +135,12 @@ internal sealed class ReachSynthesizer
         return frames;
     }
 
-    private static readonly V3 SwivelBase = new V3(1, 0.2, 0.6).Normalized();
-    private static readonly V3 SwivelBasePole = Orthogonal(new V3(0, -1, -0.3), SwivelBase);
+    private static readonly Vector3D SwivelBase = new Vector3D(1, 0.2, 0.6).Normalized();
+    private static readonly Vector3D SwivelBasePole = Orthogonal(new Vector3D(0, -1, -0.3), SwivelBase);
 
-    private static V3 Slerp(V3 a, V3 b, double t)
+    private static Vector3D Slerp(Vector3D a, Vector3D b, double t)
     {
-        var angle = Math.Acos(Math.Clamp(V3.Dot(a, b), -1, 1));
+        var angle = Math.Acos(Math.Clamp(Vector3D.Dot(a, b), -1, 1));
         if (angle < 1e-9)
         {
             return a;
@@ -149,27 +150,27 @@ internal sealed class ReachSynthesizer
         return (a * (Math.Sin((1 - t) * angle) / sin)) + (b * (Math.Sin(t * angle) / sin));
     }
 
-    private static V3 Orthogonal(V3 v, V3 axis)
+    private static Vector3D Orthogonal(Vector3D v, Vector3D axis)
     {
         var a = axis.Normalized();
-        return (v - (a * V3.Dot(v, a))).Normalized();
+        return (v - (a * Vector3D.Dot(v, a))).Normalized();
     }
 
-    private static V3 ReferencePole(V3 armDirection) => Q.FromTo(SwivelBase, armDirection) * SwivelBasePole;
+    private static Vector3D ReferencePole(Vector3D armDirection) => QuaternionD.FromTo(SwivelBase, armDirection) * SwivelBasePole;
 
-    private static double SwivelAngle(V3 armDirection, V3 pole)
+    private static double SwivelAngle(Vector3D armDirection, Vector3D pole)
     {
         var u = armDirection.Normalized();
         var r = ReferencePole(u);
         var p = Orthogonal(pole, u);
-        return Math.Atan2(V3.Dot(V3.Cross(r, p), u), V3.Dot(r, p));
+        return Math.Atan2(Vector3D.Dot(Vector3D.Cross(r, p), u), Vector3D.Dot(r, p));
     }
 
-    private static V3 Pole(ReachClipSpec spec, double s)
+    private static Vector3D Pole(ReachClipSpec spec, double s)
     {
         // The elbow hangs down and slightly back at rest; for high reaches it swings outwards.
         var up = Math.Max(0, spec.ElevationDegrees) / 48.0 * s;
-        return new V3(0.35 + (0.5 * up), -1 + (0.3 * up), -0.35).Normalized();
+        return new Vector3D(0.35 + (0.5 * up), -1 + (0.3 * up), -0.35).Normalized();
     }
 
     private void ApplyTorso(Pose pose, ReachClipSpec spec, double s)
@@ -177,9 +178,9 @@ internal sealed class ReachSynthesizer
         // Turn (about up), lean (about right) and side lean (about forward) in the body frame, spread over the three
         // spine joints in the proportions of their mobility; each joint takes its share of the cumulative rotation.
         const double toRad = Math.PI / 180;
-        var total = Q.AxisAngle(V3.UnitY, spec.TwistDegrees * toRad * s)
-            * Q.AxisAngle(V3.UnitX, spec.LeanDegrees * toRad * s)
-            * Q.AxisAngle(V3.UnitZ, -spec.SideLeanDegrees * toRad * s);
+        var total = QuaternionD.FromAxisAngleRadians(Vector3D.UnitY, spec.TwistDegrees * toRad * s)
+            * QuaternionD.FromAxisAngleRadians(Vector3D.UnitX, spec.LeanDegrees * toRad * s)
+            * QuaternionD.FromAxisAngleRadians(Vector3D.UnitZ, -spec.SideLeanDegrees * toRad * s);
         var shares = new[] { 0.25, 0.6, 1.0 };
         var spine = _arm.Spine;
         _skeleton.Forward(pose, _gp, _gr);
@@ -187,7 +188,7 @@ internal sealed class ReachSynthesizer
         for (var k = 0; k < spine.Length; k++)
         {
             var j = spine[k];
-            var delta = Q.Slerp(Q.Identity, total, shares[k]);
+            var delta = QuaternionD.Slerp(QuaternionD.Identity, total, shares[k]);
             var global = delta * _skeleton.ZeroGlobalRotation[j];
             pose.Rotation[j] = _skeleton.LocalFromGlobal(j, parentGlobal, global);
             parentGlobal = parentGlobal * _skeleton.OffsetRotation[j] * pose.Rotation[j];
@@ -209,7 +210,7 @@ internal sealed class ReachSynthesizer
         var shoulder = _arm.Shoulder;
         var parentGlobal = _gr[_skeleton.Parent[shoulder]];
         var bodyDelta = parentGlobal * _skeleton.ZeroGlobalRotation[_skeleton.Parent[shoulder]].Inverse;
-        var world = bodyDelta * new V3(0, up, forward - back);
+        var world = bodyDelta * new Vector3D(0, up, forward - back);
         pose.Translation[shoulder] = (parentGlobal * _skeleton.OffsetRotation[shoulder]).Inverse * world;
     }
 }

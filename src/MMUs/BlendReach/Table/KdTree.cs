@@ -1,3 +1,4 @@
+using MMICSharp.Common.Numerics;
 using MMUs.BlendReach.Kinematics;
 
 namespace MMUs.BlendReach.Table;
@@ -6,7 +7,7 @@ namespace MMUs.BlendReach.Table;
 /// matched against the table without scanning its ten thousand entries.</summary>
 internal sealed class KdTree
 {
-    private readonly V3[] _points;
+    private readonly Vector3D[] _points;
     private readonly int[] _order;
     private readonly int[] _axis;
     private readonly double[] _x;
@@ -14,7 +15,7 @@ internal sealed class KdTree
     private readonly double[] _z;
     private readonly double[] _split;
 
-    public KdTree(IReadOnlyList<V3> points)
+    public KdTree(IReadOnlyList<Vector3D> points)
     {
         _points = [.. points];
         _order = Enumerable.Range(0, _points.Length).ToArray();
@@ -39,7 +40,7 @@ internal sealed class KdTree
     public int Count => _points.Length;
 
     /// <summary>Index (into the constructor's list) of the point nearest to <paramref name="query"/>, and the distance.</summary>
-    public (int Index, double Distance) Nearest(V3 query)
+    public (int Index, double Distance) Nearest(Vector3D query)
     {
         var best = -1;
         var bestSq = double.PositiveInfinity;
@@ -93,7 +94,7 @@ internal sealed class KdTree
         return axis;
     }
 
-    private void Search(int lo, int hi, V3 q, ref int best, ref double bestSq)
+    private void Search(int lo, int hi, Vector3D q, ref int best, ref double bestSq)
     {
         while (hi > lo)
         {

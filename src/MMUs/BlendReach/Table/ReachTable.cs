@@ -1,6 +1,7 @@
 using System.Globalization;
 using CsvHelper;
 using CsvHelper.Configuration;
+using MMICSharp.Common.Numerics;
 using MMUs.BlendReach.Blending;
 using MMUs.BlendReach.Kinematics;
 
@@ -14,7 +15,7 @@ internal sealed class ReachTable
 
     private readonly KdTree _index;
 
-    public ReachTable(int divisions, V3[] positions)
+    public ReachTable(int divisions, Vector3D[] positions)
     {
         if (positions.Length != (divisions + 1) * (divisions + 1))
         {
@@ -30,7 +31,7 @@ internal sealed class ReachTable
     public int Divisions { get; }
 
     /// <summary>Entry (i, j) is at index i·(Divisions+1) + j, with u = i / Divisions and v = j / Divisions.</summary>
-    public V3[] Positions { get; }
+    public Vector3D[] Positions { get; }
 
     public int Count => Positions.Length;
 
@@ -38,7 +39,7 @@ internal sealed class ReachTable
 
     public double V(int index) => index % (Divisions + 1) / (double)Divisions;
 
-    public V3 At(int i, int j) => Positions[(i * (Divisions + 1)) + j];
+    public Vector3D At(int i, int j) => Positions[(i * (Divisions + 1)) + j];
 
     /// <summary>Samples the blend space of one arm: every grid point's weights, the blend at the end of the motion and
     /// the wrist position in the pelvis frame.</summary>
@@ -49,7 +50,7 @@ internal sealed class ReachTable
         var blender = new ClipBlender(library.Clips(side), arm.ChainToWrist[1..]);
         var space = library.Space;
         var n = divisions + 1;
-        var positions = new V3[n * n];
+        var positions = new Vector3D[n * n];
 
         // Rows are independent; two threads are what the build machines have, more would not help.
         Parallel.For(0, n, new ParallelOptions { MaxDegreeOfParallelism = Math.Min(Environment.ProcessorCount, 4) }, i =>
@@ -67,13 +68,13 @@ internal sealed class ReachTable
     }
 
     /// <summary>The table of the other arm: the same weights, positions mirrored across the midplane.</summary>
-    public ReachTable Mirrored() => new(Divisions, Positions.Select(p => new V3(-p.X, p.Y, p.Z)).ToArray());
+    public ReachTable Mirrored() => new(Divisions, Positions.Select(p => new Vector3D(-p.X, p.Y, p.Z)).ToArray());
 
     /// <summary>The entry nearest to <paramref name="target"/> (pelvis frame).</summary>
-    public (int Index, double Distance) Nearest(V3 target) => _index.Nearest(target);
+    public (int Index, double Distance) Nearest(Vector3D target) => _index.Nearest(target);
 
     /// <summary>The entry nearest to <paramref name="target"/> by scanning all entries (for checking the index).</summary>
-    public (int Index, double Distance) NearestByScan(V3 target)
+    public (int Index, double Distance) NearestByScan(Vector3D target)
     {
         var best = -1;
         var bestSq = double.PositiveInfinity;
@@ -93,14 +94,14 @@ internal sealed class ReachTable
     /// <summary>Blend parameters for <paramref name="target"/>, interpolated between the entries around the nearest one:
     /// the table is a grid in (u, v), so the four grid cells that share the nearest entry are bilinear patches of wrist
     /// positions, and the parameters are found by inverting the best-fitting patch (Gauss–Newton, clamped to the cell).</summary>
-    public (double U, double V, double Residual) Interpolate(V3 target, int nearest)
+    public (double U, double V, double Residual) Interpolate(Vector3D target, int nearest)
     {
         var n = Divisions + 1;
         var i0 = nearest / n;
         var j0 = nearest % n;
         var bestU = i0 / (double)Divisions;
         var bestV = j0 / (double)Divisions;
-        var bestResidual = V3.Distance(Positions[nearest], target);
+        var bestResidual = Vector3D.Distance(Positions[nearest], target);
         for (var di = -1; di <= 0; di++)
         {
             for (var dj = -1; dj <= 0; dj++)
@@ -125,7 +126,7 @@ internal sealed class ReachTable
         return (bestU, bestV, bestResidual);
     }
 
-    private (double S, double T, double Residual) InvertCell(int i, int j, V3 target)
+    private (double S, double T, double Residual) InvertCell(int i, int j, Vector3D target)
     {
         var p00 = At(i, j);
         var p10 = At(i + 1, j);
@@ -140,25 +141,25 @@ internal sealed class ReachTable
             var e = target - p;
 
             // Normal equations of the 3×2 least-squares step.
-            var a = V3.Dot(ds, ds);
-            var b = V3.Dot(ds, dt);
-            var c = V3.Dot(dt, dt);
+            var a = Vector3D.Dot(ds, ds);
+            var b = Vector3D.Dot(ds, dt);
+            var c = Vector3D.Dot(dt, dt);
             var det = (a * c) - (b * b);
             if (Math.Abs(det) < 1e-18)
             {
                 break;
             }
 
-            var rs = V3.Dot(ds, e);
-            var rt = V3.Dot(dt, e);
+            var rs = Vector3D.Dot(ds, e);
+            var rt = Vector3D.Dot(dt, e);
             s = Math.Clamp(s + (((c * rs) - (b * rt)) / det), 0, 1);
             t = Math.Clamp(t + (((a * rt) - (b * rs)) / det), 0, 1);
         }
 
-        return (s, t, V3.Distance(Bilinear(p00, p10, p01, p11, s, t), target));
+        return (s, t, Vector3D.Distance(Bilinear(p00, p10, p01, p11, s, t), target));
     }
 
-    private static V3 Bilinear(V3 p00, V3 p10, V3 p01, V3 p11, double s, double t) =>
+    private static Vector3D Bilinear(Vector3D p00, Vector3D p10, Vector3D p01, Vector3D p11, double s, double t) =>
         (p00 * ((1 - s) * (1 - t))) + (p10 * (s * (1 - t))) + (p01 * ((1 - s) * t)) + (p11 * (s * t));
 
     public void WriteCsv(string path)
@@ -185,14 +186,14 @@ internal sealed class ReachTable
         using var csv = new CsvReader(reader, new CsvConfiguration(CultureInfo.InvariantCulture) { PrepareHeaderForMatch = args => args.Header.ToLowerInvariant() });
         var rows = csv.GetRecords<Row>().ToList();
         var divisions = (int)Math.Round(Math.Sqrt(rows.Count)) - 1;
-        var positions = new V3[rows.Count];
+        var positions = new Vector3D[rows.Count];
         foreach (var row in rows)
         {
             var u = double.Parse(row.U, CultureInfo.InvariantCulture);
             var v = double.Parse(row.V, CultureInfo.InvariantCulture);
             var i = (int)Math.Round(u * divisions);
             var j = (int)Math.Round(v * divisions);
-            positions[(i * (divisions + 1)) + j] = new V3(
+            positions[(i * (divisions + 1)) + j] = new Vector3D(
                 double.Parse(row.Right, CultureInfo.InvariantCulture),
                 double.Parse(row.Up, CultureInfo.InvariantCulture),
                 double.Parse(row.Forward, CultureInfo.InvariantCulture));
