@@ -48,9 +48,11 @@ internal sealed class Registration : IAsyncDisposable
         {
             try
             {
-                if (!_registered || !await IsListedAsync(_stop.Token).ConfigureAwait(false))
+                // Calls are not cancelled on shutdown (they time out by themselves): a RegisterAdapter cut off in flight could
+                // still reach the register after the UnregisterAdapter sent on a new connection, and leave a stale entry.
+                if (!_registered || !await IsListedAsync(CancellationToken.None).ConfigureAwait(false))
                 {
-                    var response = await _client.RegisterAdapter(_description, _stop.Token).ConfigureAwait(false);
+                    var response = await _client.RegisterAdapter(_description, CancellationToken.None).ConfigureAwait(false);
                     if (!response.Successful)
                     {
                         throw new InvalidOperationException("the register refused: " + string.Join(" ", response.LogData ?? []));
