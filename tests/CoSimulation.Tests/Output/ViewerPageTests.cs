@@ -13,6 +13,9 @@ public class ViewerPageTests(ITestOutputHelper output)
     // The first avatar's colour in viewer.html (#1d4ed8).
     private static readonly (int R, int G, int B) FirstAvatarColour = (0x1d, 0x4e, 0xd8);
 
+    // The second avatar's colour (#e8590c).
+    private static readonly (int R, int G, int B) SecondAvatarColour = (0xe8, 0x59, 0x0c);
+
     [Fact]
     public void The_page_is_self_contained_and_loads_nothing_from_the_network()
     {
@@ -72,6 +75,21 @@ public class ViewerPageTests(ITestOutputHelper output)
         }
     }
 
+    [Fact]
+    public void A_run_without_frames_still_gets_every_file()
+    {
+        // A run that fails before its first step must still leave its (empty) outputs, not an exception.
+        var recording = new MotionRecording(MMICSharp.Common.DefaultAvatar.Create("a"), 1 / 30.0);
+        recording.Events.Add(new RecordedEvent(0, 0, "a", "reach", "BlendReach", "initError", "no target"));
+        var files = RunOutputs.Write([recording], TempFolder.Create(), "empty");
+        Assert.All(files.All, f => Assert.True(File.Exists(f), f));
+        Assert.Contains("Frames: 0", File.ReadAllText(files.Bvh), StringComparison.Ordinal);
+        Assert.Single(File.ReadAllLines(files.Csv));
+        Assert.Single(File.ReadAllLines(files.Events));
+        var data = JsonDocument.Parse(ExtractData(File.ReadAllText(files.Html))).RootElement;
+        Assert.Equal(1, data.GetProperty("frameCount").GetInt32());
+    }
+
     [SkippableFact]
     public void Headless_chromium_shows_the_skeleton_and_a_different_picture_at_another_frame()
     {
@@ -101,6 +119,46 @@ public class ViewerPageTests(ITestOutputHelper output)
 
         // ?t= selects the same frame as #frame= (29 × 1/30 s).
         Assert.True(CountDifferentPixels(last, byTime) < 50, "?t=0.967 should show frame 29");
+    }
+
+    [SkippableFact]
+    public void Headless_chromium_draws_several_avatars_in_their_own_colours()
+    {
+        var chromium = Chromium.Find();
+        Skip.If(chromium == null, "install chromium (Debian: apt-get install chromium) to run the viewer screenshot test");
+
+        var a = TestRecordings.ArmSwing("scene:a", 30);
+        var b = TestRecordings.ArmSwing("scene:b", 30, rootX: 1.2);
+        a.Events.Add(new RecordedEvent(1, 1 / 30.0, "scene:a", "reach", "BlendReach", "start", "reach"));
+        a.Events.Add(new RecordedEvent(20, 20 / 30.0, "scene:a", "reach", "BlendReach", "end", "reached"));
+        b.Events.Add(new RecordedEvent(10, 10 / 30.0, "scene:b", "nod", "NodMMU", "end", "nodded"));
+        var folder = TempFolder.Create();
+        var files = RunOutputs.Write([a, b], folder, "two");
+        var image = Chromium.Screenshot(chromium!, files.Html, "#frame=10", Path.Combine(folder, "two.png"), output);
+
+        var first = CountPixels(image, FirstAvatarColour);
+        var second = CountPixels(image, SecondAvatarColour);
+        output.WriteLine($"first avatar {first} pixels, second avatar {second} pixels");
+        Assert.True(first > 300, $"first avatar: {first} pixels");
+        Assert.True(second > 300, $"second avatar: {second} pixels");
+    }
+
+    private static int CountPixels(PngImage image, (int R, int G, int B) colour)
+    {
+        var count = 0;
+        for (var y = 0; y < image.Height; y++)
+        {
+            for (var x = 0; x < image.Width; x++)
+            {
+                var (r, g, b) = image[x, y];
+                if (Math.Abs(r - colour.R) < 40 && Math.Abs(g - colour.G) < 40 && Math.Abs(b - colour.B) < 40)
+                {
+                    count++;
+                }
+            }
+        }
+
+        return count;
     }
 
     private static string ExtractData(string html)
@@ -185,13 +243,32 @@ public class ViewerPageTests(ITestOutputHelper output)
                 start.ArgumentList.Add(arg);
             }
 
+            try
+            {
+                return Run(start, page + suffix, png, output);
+            }
+            finally
+            {
+                // The profile is tens of files per call; only the picture is worth keeping.
+                try
+                {
+                    Directory.Delete(profile, recursive: true);
+                }
+                catch (IOException)
+                {
+                }
+            }
+        }
+
+        private static PngImage Run(ProcessStartInfo start, string page, string png, ITestOutputHelper output)
+        {
             using var process = Process.Start(start)!;
             var stderr = process.StandardError.ReadToEndAsync();
             var stdout = process.StandardOutput.ReadToEndAsync();
             if (!process.WaitForExit(TimeSpan.FromSeconds(90)))
             {
                 process.Kill(entireProcessTree: true);
-                throw new TimeoutException($"chromium did not finish the screenshot of {page}{suffix} within 90 s.");
+                throw new TimeoutException($"chromium did not finish the screenshot of {page} within 90 s.");
             }
 
             output.WriteLine($"chromium exit {process.ExitCode}: {stdout.Result.Trim()} {stderr.Result.Trim()}");
