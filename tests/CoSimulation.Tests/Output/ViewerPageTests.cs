@@ -143,6 +143,22 @@ public class ViewerPageTests(ITestOutputHelper output)
         Assert.True(second > 300, $"second avatar: {second} pixels");
     }
 
+    [SkippableFact]
+    public void Url_parameters_select_the_frame_and_play_starts_playback()
+    {
+        var chromium = Chromium.Find();
+        Skip.If(chromium == null, "install chromium (Debian: apt-get install chromium) to run the viewer tests");
+
+        var folder = TempFolder.Create();
+        var files = RunOutputs.Write([TestRecordings.ArmSwing("a", 30)], folder, "url");
+        Assert.Equal(15, Chromium.ReadoutFrame(chromium!, files.Html, "#t=0.5", folder, "t", output));
+        Assert.Equal(7, Chromium.ReadoutFrame(chromium!, files.Html, "?frame=7", folder, "q", output));
+        Assert.Equal(29, Chromium.ReadoutFrame(chromium!, files.Html, "#frame=500", folder, "clamped", output));
+
+        // Virtual time lets the page play for a while without the test waiting for it.
+        Assert.True(Chromium.ReadoutFrame(chromium!, files.Html, "#play=1", folder, "play", output, "--virtual-time-budget=1000") > 0, "play=1 did not advance");
+    }
+
     private static int CountPixels(PngImage image, (int R, int G, int B) colour)
     {
         var count = 0;
@@ -221,6 +237,45 @@ public class ViewerPageTests(ITestOutputHelper output)
             return null;
         }
 
+        /// <summary>Loads the page headless and returns the frame number its readout shows.</summary>
+        public static int ReadoutFrame(string chromium, string page, string suffix, string folder, string name, ITestOutputHelper output, params string[] extra)
+        {
+            var profile = Path.Combine(folder, "profile-" + name);
+            var start = new ProcessStartInfo(chromium) { RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
+            foreach (var arg in new[] { "--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--no-first-run", "--user-data-dir=" + profile }
+                .Concat(extra).Concat(["--dump-dom", new Uri(page).AbsoluteUri + suffix]))
+            {
+                start.ArgumentList.Add(arg);
+            }
+
+            try
+            {
+                using var process = Process.Start(start)!;
+                var stderr = process.StandardError.ReadToEndAsync();
+                var dom = process.StandardOutput.ReadToEndAsync();
+                if (!process.WaitForExit(TimeSpan.FromSeconds(90)))
+                {
+                    process.Kill(entireProcessTree: true);
+                    throw new TimeoutException($"chromium did not load {page}{suffix} within 90 s.");
+                }
+
+                var match = Regex.Match(dom.Result, "<div id=\"readout\">frame (\\d+) / ");
+                output.WriteLine($"{suffix}: {match.Value}");
+                Assert.True(match.Success, $"no readout in the DOM of {suffix} (exit {process.ExitCode}): {stderr.Result}");
+                return int.Parse(match.Groups[1].Value, System.Globalization.CultureInfo.InvariantCulture);
+            }
+            finally
+            {
+                try
+                {
+                    Directory.Delete(profile, recursive: true);
+                }
+                catch (IOException)
+                {
+                }
+            }
+        }
+
         public static PngImage Screenshot(string chromium, string page, string suffix, string png, ITestOutputHelper output)
         {
             var profile = Path.Combine(Path.GetDirectoryName(png)!, "profile-" + Path.GetFileNameWithoutExtension(png));
@@ -235,7 +290,7 @@ public class ViewerPageTests(ITestOutputHelper output)
             // parallel runs from sharing (and locking) one.
             foreach (var arg in new[]
             {
-                "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars", "--no-first-run",
+                "--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--hide-scrollbars", "--no-first-run",
                 "--user-data-dir=" + profile, "--force-device-scale-factor=1", "--window-size=800,600",
                 "--screenshot=" + png, new Uri(page).AbsoluteUri + suffix,
             })
