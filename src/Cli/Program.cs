@@ -1,1 +1,1 @@
-return 0;
+return await MMICli.CliCommandLine.RunAsync(args).ConfigureAwait(false);
