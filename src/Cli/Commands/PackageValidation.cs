@@ -119,7 +119,7 @@ internal static class PackageValidation
             errors,
             warnings = problems.Count - errors,
             problems = problems.Select(p => new { severity = p.Severity == ManifestSeverity.Error ? "error" : "warning", file = p.File, line = p.Line, column = p.Column, field = p.Field, message = p.Message }),
-        }, new System.Text.Json.JsonSerializerOptions { WriteIndented = true }) + "\n";
+        }, new System.Text.Json.JsonSerializerOptions { WriteIndented = true, Encoder = System.Text.Encodings.Web.JavaScriptEncoder.UnsafeRelaxedJsonEscaping }) + "\n";
     }
 
     private static string Plural(int count, string word) => $"{count} {word}{(count == 1 ? "" : "s")}";
