@@ -17,6 +17,12 @@ internal static class RunCommand
 {
     public static async Task<int> RunAsync(string scenarioPath, MIPAddress? register, string? environment, string output, TextWriter console, TextWriter error, CancellationToken token)
     {
+        if (environment is not null && !Directory.Exists(environment))
+        {
+            await error.WriteLineAsync($"The environment {environment} does not exist; lay one out with `mmi-launcher env init`.").ConfigureAwait(false);
+            return 1;
+        }
+
         Scenario scenario;
         try
         {
@@ -34,12 +40,6 @@ internal static class RunCommand
             return await RunAgainstAsync(scenario, register ?? new MIPAddress("127.0.0.1", 9009), output, console, error, token).ConfigureAwait(false);
         }
 
-        if (!Directory.Exists(environment))
-        {
-            await error.WriteLineAsync($"The environment {environment} does not exist; lay one out with `mmi-launcher env init`.").ConfigureAwait(false);
-            return 1;
-        }
-
         using var loggers = LoggerFactory.Create(builder => builder.SetMinimumLevel(LogLevel.Warning).AddSimpleConsole(o =>
         {
             o.SingleLine = true;
@@ -52,6 +52,11 @@ internal static class RunCommand
             var mmus = await WaitForMmusAsync(host.RegisterAddress, TimeSpan.FromSeconds(60), token).ConfigureAwait(false);
             await console.WriteLineAsync($"The register at {host.RegisterAddress.Address}:{host.RegisterAddress.Port} offers {mmus} MMUs.").ConfigureAwait(false);
             return await RunAgainstAsync(scenario, host.RegisterAddress, output, console, error, token).ConfigureAwait(false);
+        }
+        catch (TimeoutException e)
+        {
+            await error.WriteLineAsync(e.Message).ConfigureAwait(false);
+            return 1;
         }
         finally
         {
@@ -111,6 +116,37 @@ internal static class RunCommand
     private static async Task<int> RunAgainstAsync(Scenario scenario, MIPAddress register, string output, TextWriter console, TextWriter error, CancellationToken token)
     {
         RunResult result;
+        try
+        {
+            result = await RunWithProgressAsync(scenario, register, console, token).ConfigureAwait(false);
+        }
+        catch (MmiConnectionException e)
+        {
+            // The engine reports failures inside a run in its result; a register that does not answer fails before that.
+            await error.WriteLineAsync($"No register answers at {e.Host}:{e.Port}: {e.Message}").ConfigureAwait(false);
+            return 1;
+        }
+
+        // Written also after a failure: what was produced up to it is what a person needs to find the cause.
+        RunOutputFiles? files = null;
+        if (result.Recordings.Count > 0)
+        {
+            files = RunOutputs.Write(result.Recordings, output, scenario.Name);
+        }
+
+        await console.WriteAsync(Summary(result, files)).ConfigureAwait(false);
+        if (!result.Succeeded)
+        {
+            await error.WriteLineAsync($"The run failed: {result.Error}").ConfigureAwait(false);
+            return 1;
+        }
+
+        return 0;
+    }
+
+    private static async Task<RunResult> RunWithProgressAsync(Scenario scenario, MIPAddress register, TextWriter console, CancellationToken token)
+    {
+        RunResult result;
         if (!Console.IsOutputRedirected && ReferenceEquals(console, Console.Out))
         {
             result = await AnsiConsole.Progress()
@@ -135,21 +171,7 @@ internal static class RunCommand
             result = await ScenarioRunner.RunAsync(scenario, register, null, new ImmediateProgress<RunProgress>(printer.Show), token).ConfigureAwait(false);
         }
 
-        // Written also after a failure: what was produced up to it is what a person needs to find the cause.
-        RunOutputFiles? files = null;
-        if (result.Recordings.Count > 0)
-        {
-            files = RunOutputs.Write(result.Recordings, output, scenario.Name);
-        }
-
-        await console.WriteAsync(Summary(result, files)).ConfigureAwait(false);
-        if (!result.Succeeded)
-        {
-            await error.WriteLineAsync($"The run failed: {result.Error}").ConfigureAwait(false);
-            return 1;
-        }
-
-        return 0;
+        return result;
     }
 
     public static string Summary(RunResult result, RunOutputFiles? files)
