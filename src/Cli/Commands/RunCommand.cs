@@ -153,12 +153,13 @@ internal static class RunCommand
                 .Columns(new TaskDescriptionColumn(), new ProgressBarColumn(), new PercentageColumn(), new ElapsedTimeColumn())
                 .StartAsync(async context =>
                 {
-                    var task = context.AddTask(scenario.Name, maxValue: 1);
+                    // Spectre reads descriptions as markup; a name with brackets must not be taken for a style.
+                    var task = context.AddTask(Markup.Escape(scenario.Name), maxValue: 1);
                     var progress = new ImmediateProgress<RunProgress>(p =>
                     {
                         task.MaxValue = Math.Max(1, p.MaxFrames);
                         task.Value = p.Frame;
-                        task.Description = $"{scenario.Name} {p.Time.ToString("0.00", CultureInfo.InvariantCulture)} s {string.Join(", ", p.RunningInstructions)}".TrimEnd();
+                        task.Description = Markup.Escape($"{scenario.Name} {p.Time.ToString("0.00", CultureInfo.InvariantCulture)} s {string.Join(", ", p.RunningInstructions)}".TrimEnd());
                     });
                     var finished = await ScenarioRunner.RunAsync(scenario, register, null, progress, token).ConfigureAwait(false);
                     task.Value = task.MaxValue;
