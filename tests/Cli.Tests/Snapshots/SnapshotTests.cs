@@ -125,6 +125,37 @@ public sealed class SnapshotTests
     }
 
     [Fact]
+    public void Validate_a_zip_names_the_manifest_inside_it_and_finds_every_error()
+    {
+        using var temp = new TempFolder();
+        var zip = temp.Combine("Broken.zip");
+        using (var archive = System.IO.Compression.ZipFile.Open(zip, System.IO.Compression.ZipArchiveMode.Create))
+        {
+            using var writer = new StreamWriter(archive.CreateEntry("Broken/description.json").Open());
+            writer.Write(BrokenManifest.Replace("\r\n", "\n"));
+        }
+
+        var (exit, output) = Invoke(["validate", zip]);
+        Assert.Equal(2, exit);
+        Assert.Contains($"{zip}!Broken/description.json:9: error Parameters[0].Name:", output);
+    }
+
+    [Fact]
+    public void Info_of_a_zip_package()
+    {
+        using var temp = new TempFolder();
+        var package = temp.CopyNodAndShake();
+        var zip = temp.Combine("NodAndShake.zip");
+        System.IO.Compression.ZipFile.CreateFromDirectory(package, zip);
+        var (exit, output) = Invoke(["info", zip]);
+        Assert.Equal(0, exit);
+        Assert.Contains("NodAndShake (mmi.net:NodAndShake/1.0)", output);
+        Assert.Contains("Package:      zip, flat", output);
+        Assert.Contains("Response         bool   no", output);
+        Assert.Contains("start, ready, end, abort", output);
+    }
+
+    [Fact]
     public void Validate_the_bundled_nodandshake_package_is_clean()
     {
         using var temp = new TempFolder();
