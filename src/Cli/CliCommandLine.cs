@@ -84,20 +84,8 @@ internal static class CliCommandLine
     private static Command SimulateCommandLine()
     {
         var package = new Argument<string>("PACKAGE") { Description = "An MMU package (folder or .zip), or a folder of packages (then --motion-type picks one)." };
-        var set = new Option<string[]>("--set")
-        {
-            Description = "An instruction property, key=value; repeat for several (for example --set Response=1).",
-            HelpName = "key=value",
-            AllowMultipleArgumentsPerToken = false,
-            Arity = ArgumentArity.ZeroOrMore,
-        };
-        set.Validators.Add(result =>
-        {
-            foreach (var token in result.Tokens.Where(t => !t.Value.Contains('=', StringComparison.Ordinal) || t.Value.StartsWith('=')))
-            {
-                result.AddError($"--set expects key=value; got '{token.Value}'.");
-            }
-        });
+        var set = PropertyOption("--set", "An instruction property, key=value; repeat for several (for example --set Response=1).");
+        var init = PropertyOption("--init", "A property passed to the MMU's Initialize, key=value; repeat for several.");
         var duration = new Option<double>("--duration") { Description = "Simulated seconds at most; the run ends earlier when the MMU raises 'end'.", HelpName = "s", DefaultValueFactory = _ => 20 };
         // No DefaultValueFactory: help would print 1/30 as 0.03333333333333333.
         var dt = new Option<double?>("--dt") { Description = "Seconds per step. [default: 1/30]", HelpName = "s" };
@@ -105,15 +93,35 @@ internal static class CliCommandLine
         var output = OutOption();
         var command = new Command("simulate", "Step one MMU in this process, without adapter or network (like fmpy simulate), and write the same outputs as run.")
         {
-            package, set, duration, dt, motionType, output,
+            package, set, init, duration, dt, motionType, output,
         };
         command.SetAction(parse => Simulate(parse, new SimulateOptions(
             parse.GetValue(package)!,
             ParseProperties(parse.GetValue(set) ?? []),
             parse.GetValue(duration),
             parse.GetValue(dt) ?? 1.0 / 30,
-            parse.GetValue(motionType)), parse.GetValue(output)!));
+            parse.GetValue(motionType),
+            ParseProperties(parse.GetValue(init) ?? [])), parse.GetValue(output)!));
         return command;
+    }
+
+    private static Option<string[]> PropertyOption(string name, string description)
+    {
+        var option = new Option<string[]>(name)
+        {
+            Description = description,
+            HelpName = "key=value",
+            AllowMultipleArgumentsPerToken = false,
+            Arity = ArgumentArity.ZeroOrMore,
+        };
+        option.Validators.Add(result =>
+        {
+            foreach (var token in result.Tokens.Where(t => !t.Value.Contains('=', StringComparison.Ordinal) || t.Value.StartsWith('=')))
+            {
+                result.AddError($"{name} expects key=value; got '{token.Value}'.");
+            }
+        });
+        return option;
     }
 
     internal static Dictionary<string, string> ParseProperties(IEnumerable<string> pairs)

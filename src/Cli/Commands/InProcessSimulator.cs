@@ -13,7 +13,8 @@ namespace MMICli.Commands;
 /// <param name="Duration">Simulated seconds at most.</param>
 /// <param name="Dt">Seconds per step.</param>
 /// <param name="MotionType">Picks the MMU when the folder holds several.</param>
-internal sealed record SimulateOptions(string Package, IReadOnlyDictionary<string, string> Properties, double Duration, double Dt, string? MotionType = null);
+/// <param name="InitializeProperties">The properties passed to <c>Initialize</c> (<c>--init</c>); none when null.</param>
+internal sealed record SimulateOptions(string Package, IReadOnlyDictionary<string, string> Properties, double Duration, double Dt, string? MotionType = null, IReadOnlyDictionary<string, string>? InitializeProperties = null);
 
 /// <summary>The result of <see cref="InProcessSimulator.Run"/>: the recording always, the error when it failed part-way.</summary>
 internal sealed record SimulationOutcome(MotionRecording Recording, MMUDescription Mmu, bool Ended, string? Error);
@@ -125,7 +126,8 @@ internal static class InProcessSimulator
             var skeleton = new IntermediateSkeleton();
             skeleton.InitializeAnthropometry(avatar);
             unit.SkeletonAccess = skeleton;
-            if (Refused(unit.Initialize(avatar, []), "Initialize") is { } initError)
+            var initialize = (options.InitializeProperties ?? new Dictionary<string, string>()).ToDictionary(p => p.Key, p => p.Value, StringComparer.Ordinal);
+            if (Refused(unit.Initialize(avatar, initialize), "Initialize") is { } initError)
             {
                 return new SimulationOutcome(recording, description, false, initError);
             }

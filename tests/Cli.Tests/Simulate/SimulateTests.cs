@@ -120,6 +120,17 @@ public sealed class SimulateTests
     }
 
     [Fact]
+    public void Init_properties_reach_initialize_inverse_logic_turns_the_nod_into_a_shake()
+    {
+        using var temp = new TempFolder();
+        var package = temp.CopyNodAndShake();
+        var inverted = InProcessSimulator.Run(new SimulateOptions(package, Nod, 20, 1.0 / 30, InitializeProperties: new Dictionary<string, string> { ["inverseLogic"] = "true" }), NullLogger.Instance);
+        var shake = InProcessSimulator.Run(new SimulateOptions(package, new Dictionary<string, string> { ["Response"] = "0" }, 20, 1.0 / 30), NullLogger.Instance);
+        Assert.True(inverted.Ended, inverted.Error);
+        Assert.Equal(shake.Recording.Frames.Select(f => f.PostureData), inverted.Recording.Frames.Select(f => f.PostureData));
+    }
+
+    [Fact]
     public void A_set_without_equals_sign_is_refused()
     {
         var (exit, text) = Snapshots.SnapshotTests.Invoke(["simulate", "x", "--set", "Response"]);
