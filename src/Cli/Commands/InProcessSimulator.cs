@@ -103,6 +103,13 @@ internal static class InProcessSimulator
         var description = mmu.Description;
         var avatar = DefaultAvatar.Create(AvatarId);
         var recording = new MotionRecording(avatar, options.Dt);
+
+        // The co-simulator's side: the avatar's zero posture from its own skeleton; recorded first so that even a
+        // failed Initialize leaves a recording the exporters can write.
+        var own = new IntermediateSkeleton();
+        own.InitializeAnthropometry(avatar);
+        var posture = own.GetCurrentPostureValues(AvatarId);
+        recording.Frames.Add(Copy(posture));
         IMotionModelUnitDev unit;
         try
         {
@@ -131,12 +138,6 @@ internal static class InProcessSimulator
             {
                 return new SimulationOutcome(recording, description, false, initError);
             }
-
-            // The co-simulator's side: the avatar's zero posture from its own skeleton.
-            var own = new IntermediateSkeleton();
-            own.InitializeAnthropometry(avatar);
-            var posture = own.GetCurrentPostureValues(AvatarId);
-            recording.Frames.Add(Copy(posture));
 
             var instruction = new MInstruction(InstructionId, description.Name, description.MotionType)
             {

@@ -36,7 +36,16 @@ public sealed class CoSimClientTests
         var stdout = process.StandardOutput.ReadToEndAsync();
         var stderr = process.StandardError.ReadToEndAsync();
         using var timeout = new CancellationTokenSource(TimeSpan.FromSeconds(60));
-        await process.WaitForExitAsync(timeout.Token);
+        try
+        {
+            await process.WaitForExitAsync(timeout.Token);
+        }
+        catch (OperationCanceledException)
+        {
+            process.Kill(entireProcessTree: true);
+            Assert.Fail($"cosim-client did not end within 60 s: {await stdout}");
+        }
+
         var lines = (await stdout).Split('\n', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries);
         Assert.True(process.ExitCode == 0, $"exit {process.ExitCode}: {await stderr}");
         var frames = lines.Where(l => l.StartsWith("frame", StringComparison.Ordinal)).ToArray();
