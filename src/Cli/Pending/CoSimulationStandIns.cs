@@ -51,38 +51,3 @@ namespace MMICoSimulation.Running
         }
     }
 }
-
-namespace MMICoSimulation.Output
-{
-    /// <summary>Stand-in for the exporters: writes the four files in a simple form (raw posture values, events as JSON lines).</summary>
-    internal static class RunOutputs
-    {
-        /// <summary>Stand-in for the real BVH, CSV, events and HTML writers.</summary>
-        public static RunOutputFiles Write(IReadOnlyList<MotionRecording> recordings, string folder, string baseName)
-        {
-            Directory.CreateDirectory(folder);
-            var stem = Path.Combine(folder, baseName);
-            var files = new RunOutputFiles(stem + ".bvh", stem + ".csv", stem + ".events.jsonl", stem + ".html", [stem + ".bvh", stem + ".csv", stem + ".events.jsonl", stem + ".html"]);
-            var csv = new StringBuilder("avatar,frame,values\n");
-            var events = new StringBuilder();
-            foreach (var recording in recordings)
-            {
-                for (var i = 0; i < recording.Frames.Count; i++)
-                {
-                    csv.Append(CultureInfo.InvariantCulture, $"{recording.AvatarId},{i},{string.Join(' ', recording.Frames[i].PostureData.Select(v => v.ToString("R", CultureInfo.InvariantCulture)))}\n");
-                }
-
-                foreach (var e in recording.Events)
-                {
-                    events.Append(JsonSerializer.Serialize(new { frame = e.Frame, time = e.Time, avatar = e.AvatarId, instruction = e.InstructionId, mmu = e.MmuId, @event = e.Type })).Append('\n');
-                }
-            }
-
-            File.WriteAllText(files.Csv, csv.ToString());
-            File.WriteAllText(files.Events, events.ToString());
-            File.WriteAllText(files.Bvh, "stand-in: the BVH exporter is not merged yet\n");
-            File.WriteAllText(files.Html, "<!doctype html><title>stand-in</title><p>The viewer is not merged yet.</p>\n");
-            return files;
-        }
-    }
-}
