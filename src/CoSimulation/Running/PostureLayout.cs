@@ -102,6 +102,43 @@ internal sealed class PostureLayout
         return result;
     }
 
+    /// <summary>
+    /// The cross-fade of an instruction that is starting: every joint the MMU changed (its output differs from its
+    /// input <paramref name="current"/>) is blended from <paramref name="from"/>, the posture when the instruction
+    /// started, to the MMU's output with <paramref name="weight"/>; every other joint stays <paramref name="current"/>.
+    /// Blending from the fixed start posture rather than from the previous frame makes the fade linear in time
+    /// (a jump of J degrees turns by J × dt / CrossFade per frame) instead of an ever-slower chase.
+    /// </summary>
+    public List<double> FadeIn(IReadOnlyList<double> current, IReadOnlyList<double> output, IReadOnlyList<double> from, double weight)
+    {
+        var merged = TakeChangedJoints(current, output);
+        if (weight >= 1)
+        {
+            return merged;
+        }
+
+        var faded = Blend(from, merged, weight);
+        var result = new List<double>(current);
+        foreach (var joint in _joints)
+        {
+            var changed = false;
+            for (var i = joint.Start; i < joint.Start + joint.Count && !changed; i++)
+            {
+                changed = !merged[i].Equals(current[i]);
+            }
+
+            if (changed)
+            {
+                for (var i = joint.Start; i < joint.Start + joint.Count; i++)
+                {
+                    result[i] = faded[i];
+                }
+            }
+        }
+
+        return result;
+    }
+
     /// <summary>Blends joint by joint: translations linearly, rotations by slerp; weight 0 gives <paramref name="from"/>, 1 <paramref name="to"/>.</summary>
     public List<double> Blend(IReadOnlyList<double> from, IReadOnlyList<double> to, double weight)
     {

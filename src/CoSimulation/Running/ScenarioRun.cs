@@ -299,6 +299,7 @@ internal sealed class ScenarioRun : IAsyncDisposable
             Check(await instruction.Session.Client.AssignInstruction(mInstruction, new MSimulationState(Copy(posture), Copy(posture)), instruction.MmuId, instruction.Session.SessionId, ct).ConfigureAwait(false), "AssignInstruction")).ConfigureAwait(false);
         instruction.Status = InstructionStatus.Running;
         instruction.StartFrame = _frame;
+        instruction.FadeFrom = posture.PostureData;
     }
 
     private async Task StepAvatarAsync(AvatarRun avatar, double end)
@@ -345,10 +346,7 @@ internal sealed class ScenarioRun : IAsyncDisposable
                 }
 
                 // Only the joints this MMU moved replace the lower-priority result, blended in over CrossFade seconds.
-                var merged = avatar.Layout.TakeChangedJoints(current, output);
-                var sinceStart = (_frame - instruction.StartFrame + 1) * _dt;
-                var weight = _options.CrossFade > 0 ? Math.Min(1, sinceStart / _options.CrossFade) : 1;
-                current = avatar.Layout.Blend(current, merged, weight);
+                current = avatar.Layout.FadeIn(current, output, instruction.FadeFrom, CrossFadeWeight(_frame - instruction.StartFrame + 1, _dt, _options.CrossFade));
 
                 if (instruction.AbortRequested && instruction.Status == InstructionStatus.Running)
                 {
@@ -422,6 +420,11 @@ internal sealed class ScenarioRun : IAsyncDisposable
             }
         }
     }
+
+    /// <summary>The weight of an instruction in its <paramref name="frames"/>-th frame (1 = the frame it started):
+    /// rising linearly to 1 over <paramref name="crossFade"/> seconds; 1 at once when the cross-fade is off.</summary>
+    internal static double CrossFadeWeight(int frames, double dt, double crossFade) =>
+        crossFade > 0 ? Math.Min(1, frames * dt / crossFade) : 1;
 
     private async Task<T> Call<T>(InstructionRun instruction, string method, Func<CancellationToken, Task<T>> call)
     {
@@ -586,4 +589,7 @@ internal sealed class InstructionRun(ScenarioInstruction spec, AvatarRun avatar,
     public int StartFrame { get; set; }
 
     public bool AbortRequested { get; set; }
+
+    /// <summary>The avatar's posture when the instruction started: where its cross-fade starts from.</summary>
+    public IReadOnlyList<double> FadeFrom { get; set; } = [];
 }
