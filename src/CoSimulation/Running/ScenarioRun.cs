@@ -63,7 +63,12 @@ internal sealed class ScenarioRun : IAsyncDisposable
         }
         catch (OperationCanceledException) when (_cancellation.IsCancellationRequested)
         {
-            return Result($"the run was cancelled at frame {_frame}");
+            return Result($"the run was cancelled after frame {FramesSimulated}");
+        }
+        catch (Exception e) when (e is not OperationCanceledException)
+        {
+            // Whatever else goes wrong (a peer's malformed answer, say) must not lose the recordings either.
+            return Result($"the run failed at frame {_frame}: {e.GetType().Name}: {e.Message}");
         }
     }
 
@@ -94,8 +99,11 @@ internal sealed class ScenarioRun : IAsyncDisposable
     private RunResult Result(string? error)
     {
         _clock.Stop();
-        return new RunResult(_scenario.Name, _avatars.Select(a => a.Recording).ToList(), error is null, error, _frame, _clock.Elapsed);
+        return new RunResult(_scenario.Name, _avatars.Select(a => a.Recording).ToList(), error is null, error, FramesSimulated, _clock.Elapsed);
     }
+
+    // Every avatar records every frame, also the one a failure interrupted.
+    private int FramesSimulated => _avatars.Count == 0 ? 0 : _avatars.Min(a => a.Recording.Frames.Count) - 1;
 
     private async Task<string> DiscoverAndRouteAsync()
     {

@@ -4,7 +4,7 @@ using MMICoSimulation.Running;
 namespace CoSimulation.Tests.Running;
 
 /// <summary>An adapter process that dies in the middle of a run.</summary>
-public sealed class AdapterFailureTests(AdapterFailureFixture environment) : IClassFixture<AdapterFailureFixture>
+public sealed class AdapterFailureTests(AdapterFailureFixture environment, Xunit.Abstractions.ITestOutputHelper output) : IClassFixture<AdapterFailureFixture>
 {
     [Fact]
     public async Task Killing_the_adapter_mid_run_stops_cleanly_with_partial_recordings_and_a_clear_error()
@@ -25,6 +25,7 @@ public sealed class AdapterFailureTests(AdapterFailureFixture environment) : ICl
 
         var watch = Stopwatch.StartNew();
         var result = await ScenarioRunner.RunAsync(Samples.Load("shake"), environment.Register, new RunOptions { CallTimeout = TimeSpan.FromSeconds(5) }, progress);
+        output.WriteLine(result.Error);
         Assert.Equal(10, killedAt);
         Assert.False(result.Succeeded);
         Assert.NotNull(result.Error);

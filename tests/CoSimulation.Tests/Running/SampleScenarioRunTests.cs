@@ -6,7 +6,7 @@ using MMIStandard;
 namespace CoSimulation.Tests.Running;
 
 /// <summary>Every sample scenario through the real launcher, adapter and MMUs, over Thrift.</summary>
-public sealed class SampleScenarioRunTests(SampleRunsFixture environment) : IClassFixture<SampleRunsFixture>
+public sealed class SampleScenarioRunTests(SampleRunsFixture environment, Xunit.Abstractions.ITestOutputHelper output) : IClassFixture<SampleRunsFixture>
 {
     private static string[] Events(RunResult result) =>
         result.Recordings.SelectMany(r => r.Events).Select(e => $"{e.InstructionId}:{e.Type}").ToArray();
@@ -14,6 +14,8 @@ public sealed class SampleScenarioRunTests(SampleRunsFixture environment) : ICla
     private async Task<RunResult> RunAsync(string sample, RunOptions? options = null)
     {
         var result = await ScenarioRunner.RunAsync(Samples.Load(sample), environment.Register, options);
+        output.WriteLine($"{sample}: {result.Frames} frames, {(result.Succeeded ? "succeeded" : result.Error)}");
+        output.WriteLine(string.Join(", ", result.Recordings.SelectMany(r => r.Events).Select(e => $"{e.InstructionId}:{e.Type}@{e.Frame}")));
         var recording = Assert.Single(result.Recordings);
         Assert.Equal(result.Frames + 1, recording.Frames.Count);
         Assert.All(recording.Frames, f => Assert.Equal(258, f.PostureData.Count));
@@ -99,6 +101,7 @@ public sealed class SampleScenarioRunTests(SampleRunsFixture environment) : ICla
     {
         var result = await RunAsync("nod-while-reaching");
         Assert.True(result.Succeeded, result.Error);
+        Assert.Equal(["reach-1:start", "nod-1:start", "nod-1:ready", "nod-1:end", "reach-1:stroke_end", "reach-1:end"], Events(result));
         var events = result.Recordings[0].Events;
         var nodStart = events.Single(e => e.InstructionId == "nod-1" && e.Type == "start");
         var reachEnd = events.Single(e => e.InstructionId == "reach-1" && e.Type == "end");
@@ -121,6 +124,7 @@ public sealed class SampleScenarioRunTests(SampleRunsFixture environment) : ICla
     public async Task Unreachable_fails_clearly_naming_the_instruction_and_mmu()
     {
         var result = await ScenarioRunner.RunAsync(Samples.Load("unreachable"), environment.Register);
+        output.WriteLine(result.Error);
         Assert.False(result.Succeeded);
         Assert.NotNull(result.Error);
         Assert.StartsWith("instruction reach-1 (MMU mmi.net:BlendReach/1.0 at 127.0.0.1:", result.Error);
@@ -156,6 +160,24 @@ public sealed class SampleScenarioRunTests(SampleRunsFixture environment) : ICla
         Assert.Equal(["shake-1:start", "shake-1:ready", "shake-1:abort", "nod-1:start", "nod-1:ready", "nod-1:end"], events);
         Assert.Equal(result.Frames, progress.Count);
         Assert.Equal(Enumerable.Range(1, result.Frames), progress.Select(p => p.Frame));
+    }
+
+    [Fact]
+    public async Task A_cancelled_run_returns_what_it_has()
+    {
+        using var cancel = new CancellationTokenSource();
+        var progress = new SyncProgress<RunProgress>(p =>
+        {
+            if (p.Frame == 5)
+            {
+                cancel.Cancel();
+            }
+        });
+        var result = await ScenarioRunner.RunAsync(Samples.Load("shake"), environment.Register, null, progress, cancel.Token);
+        Assert.False(result.Succeeded);
+        Assert.Equal("the run was cancelled after frame 5", result.Error);
+        Assert.Equal(5, result.Frames);
+        Assert.Equal(6, result.Recordings[0].Frames.Count);
     }
 
     [Fact]
