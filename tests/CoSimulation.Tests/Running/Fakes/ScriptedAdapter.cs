@@ -1,0 +1,141 @@
+using System.Collections.Concurrent;
+using System.Net;
+using MMICoSimulation.Running;
+using MMICSharp.Common;
+using MMICSharp.Common.Communication;
+using MMIStandard;
+
+namespace CoSimulation.Tests.Running.Fakes;
+
+/// <summary>
+/// An adapter served over real Thrift whose one MMU (<see cref="MmuId"/>, motion type <see cref="MotionType"/>) does
+/// what a test scripts through instruction properties, so failures the bundled MMUs never show can be provoked:
+/// <c>Frames</c> (run length, default 10), <c>ExceptionAtFrame</c>, <c>MoveObject</c> (a scene manipulation in
+/// frame 1). The MMU turns the neck to 45° about X from its first frame on: a jump the co-simulator must fade in.
+/// </summary>
+internal sealed class ScriptedAdapter : MMIAdapter.IAsync, IAsyncDisposable
+{
+    public const string MmuId = "test:Scripted/1.0";
+    public const string MotionType = "Test/Scripted";
+    private readonly ThriftServer _server;
+    private readonly ConcurrentDictionary<string, (MInstruction Instruction, int Frame)> _running = new();
+    private readonly ConcurrentDictionary<string, PostureLayout> _layouts = new();
+
+    public ScriptedAdapter()
+    {
+        _server = new ThriftServer(new MMIAdapter.AsyncProcessor(this), new ThriftServerOptions { Address = IPAddress.Loopback, Port = 0 });
+        _server.Start();
+        Address = new MIPAddress("127.0.0.1", _server.LocalEndpoint.Port);
+    }
+
+    public MIPAddress Address { get; }
+
+    public bool RefuseInitialize { get; set; }
+
+    public ConcurrentQueue<string> Calls { get; } = new();
+
+    public ConcurrentQueue<MSceneUpdate> PushedScenes { get; } = new();
+
+    public ConcurrentQueue<string> ClosedSessions { get; } = new();
+
+    public async ValueTask DisposeAsync() => await _server.DisposeAsync();
+
+    public Task<MBoolResponse> Initialize(MAvatarDescription avatarDescription, Dictionary<string, string> properties, string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        Calls.Enqueue($"Initialize {sessionID}");
+        _layouts[sessionID] = new PostureLayout(avatarDescription);
+        return Task.FromResult(RefuseInitialize ? new MBoolResponse(false) { LogData = ["scripted refusal"] } : new MBoolResponse(true));
+    }
+
+    public Task<MBoolResponse> AssignInstruction(MInstruction instruction, MSimulationState simulationState, string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        Calls.Enqueue($"AssignInstruction {instruction.ID} {sessionID}");
+        _running[sessionID] = (instruction, 0);
+        return Task.FromResult(new MBoolResponse(true));
+    }
+
+    public Task<MSimulationResult> DoStep(double time, MSimulationState simulationState, string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        var (instruction, frame) = _running[sessionID];
+        frame++;
+        _running[sessionID] = (instruction, frame);
+        var layout = _layouts[sessionID];
+        var posture = new List<double>(simulationState.Current.PostureData);
+        var neck = layout.Joints.Single(j => j.Type == MJointType.C4C5Joint).Rotation!;
+        var q = MQuaternionExtensions.AngleAxis(45, new MVector3(1, 0, 0));
+        (posture[neck[0]], posture[neck[1]], posture[neck[2]], posture[neck[3]]) = (q.W, q.X, q.Y, q.Z);
+        var result = new MSimulationResult(new MAvatarPostureValues(simulationState.Current.AvatarID, posture)) { Events = [], SceneManipulations = [] };
+        var props = instruction.Properties ?? [];
+        var frames = props.TryGetValue("Frames", out var f) ? int.Parse(f, System.Globalization.CultureInfo.InvariantCulture) : 10;
+        if (frame == 1)
+        {
+            result.Events.Add(new MSimulationEvent(instruction.Name, "start", instruction.ID));
+            if (props.TryGetValue("MoveObject", out var target))
+            {
+                result.SceneManipulations.Add(new MSceneManipulation { Transforms = [new MTransformManipulation(target) { Position = new MVector3(1, 2, 3) }] });
+            }
+        }
+
+        if (props.TryGetValue("ExceptionAtFrame", out var e) && e == frame.ToString(System.Globalization.CultureInfo.InvariantCulture))
+        {
+            result.Events.Add(new MSimulationEvent("scripted failure", "exception", instruction.ID));
+        }
+        else if (frame == frames)
+        {
+            result.Events.Add(new MSimulationEvent(instruction.Name, "end", instruction.ID));
+        }
+
+        return Task.FromResult(result);
+    }
+
+    public Task<MBoolResponse> CreateSession(string sessionID, CancellationToken cancellationToken = default)
+    {
+        Calls.Enqueue($"CreateSession {sessionID}");
+        return Task.FromResult(new MBoolResponse(true));
+    }
+
+    public Task<MBoolResponse> CloseSession(string sessionID, CancellationToken cancellationToken = default)
+    {
+        ClosedSessions.Enqueue(sessionID);
+        return Task.FromResult(new MBoolResponse(true));
+    }
+
+    public Task<MBoolResponse> PushScene(MSceneUpdate sceneUpdates, string sessionID, CancellationToken cancellationToken = default)
+    {
+        PushedScenes.Enqueue(sceneUpdates);
+        return Task.FromResult(new MBoolResponse(true));
+    }
+
+    public Task<List<MMUDescription>> GetLoadableMMUs(CancellationToken cancellationToken = default) =>
+        Task.FromResult(new List<MMUDescription> { new("Scripted", MmuId, "Scripted", MotionType, "C#", "test", "1.0") });
+
+    public Task<Dictionary<string, string>> LoadMMUs(List<string> mmus, string sessionID, CancellationToken cancellationToken = default) =>
+        Task.FromResult(mmus.Where(m => m == MmuId).ToDictionary(m => m, m => "instance-1"));
+
+    public Task<Dictionary<string, string>> GetStatus(CancellationToken cancellationToken = default) => Task.FromResult(new Dictionary<string, string> { ["Running"] = "true" });
+
+    public Task<MAdapterDescription> GetAdapterDescription(CancellationToken cancellationToken = default) =>
+        Task.FromResult(new MAdapterDescription("scripted", "scripted-" + Address.Port, "C#", [Address]));
+
+    public Task<MBoolResponse> Abort(string instructionID, string mmuID, string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(new MBoolResponse(true));
+
+    public Task<List<MConstraint>> GetBoundaryConstraints(MInstruction instruction, string mmuID, string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(new List<MConstraint>());
+
+    public Task<MBoolResponse> CheckPrerequisites(MInstruction instruction, string mmuID, string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(new MBoolResponse(true));
+
+    public Task<MBoolResponse> Dispose(string mmuID, string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(new MBoolResponse(true));
+
+    public Task<Dictionary<string, string>> ExecuteFunction(string name, Dictionary<string, string> parameters, string mmuID, string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(new Dictionary<string, string>());
+
+    public Task<List<MMUDescription>> GetMMus(string sessionID, CancellationToken cancellationToken = default) => GetLoadableMMUs(cancellationToken);
+
+    public Task<MMUDescription> GetDescription(string mmuID, string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(GetLoadableMMUs().Result[0]);
+
+    public Task<List<MSceneObject>> GetScene(string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(new List<MSceneObject>());
+
+    public Task<MSceneUpdate> GetSceneChanges(string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(new MSceneUpdate());
+
+    public Task<byte[]> CreateCheckpoint(string mmuID, string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(Array.Empty<byte>());
+
+    public Task<MBoolResponse> RestoreCheckpoint(string mmuID, string sessionID, byte[] checkpointData, CancellationToken cancellationToken = default) => Task.FromResult(new MBoolResponse(false));
+}
