@@ -182,7 +182,10 @@ internal sealed class ScenarioRun : IAsyncDisposable
                 avatar.Sessions[key] = session = new SessionRun(Client(address), key, $"{sceneId}:{avatar.Spec.Id}");
             }
 
-            session.MmuIds.Add(offer.Description.ID);
+            if (!session.MmuIds.Contains(offer.Description.ID))
+            {
+                session.MmuIds.Add(offer.Description.ID);
+            }
             var motionType = spec.MotionType ?? offer.Description.MotionType;
             _instructions.Add(new InstructionRun(spec, avatar, session, offer.Description.ID, motionType, _scenario.PriorityOf(spec, motionType), order++));
         }
@@ -286,6 +289,13 @@ internal sealed class ScenarioRun : IAsyncDisposable
 
     private async Task StartAsync(InstructionRun instruction)
     {
+        // An avatar has one instance of each MMU per session, and a second AssignInstruction would silently replace
+        // the running one (as in MOSIM); say so instead.
+        if (_instructions.FirstOrDefault(i => i != instruction && i.Status == InstructionStatus.Running && i.Session == instruction.Session && i.MmuId == instruction.MmuId) is { } busy)
+        {
+            throw Failure(instruction, $"its MMU is still running instruction {busy.Spec.Id} for avatar {instruction.Avatar.Spec.Id}; an MMU runs one instruction at a time per avatar, so start it after {busy.Spec.Id}:end");
+        }
+
         var posture = instruction.Avatar.Recording.Frames[^1];
         var properties = new Dictionary<string, string>(instruction.Spec.Properties) { ["MMUID"] = instruction.MmuId };
         var mInstruction = new MInstruction(instruction.Spec.Id, instruction.Spec.Name, instruction.MotionType)

@@ -122,4 +122,27 @@ public sealed class ScriptedAdapterTests : IAsyncLifetime
         var scenes = ordered.SelectMany(a => a.ClosedSessions).Select(s => s[..s.LastIndexOf(':')]).Distinct();
         Assert.Single(scenes);
     }
+
+    [Fact]
+    public async Task Two_overlapping_instructions_on_one_mmu_of_one_avatar_fail_clearly()
+    {
+        await AddAdapterAsync();
+        var result = await ScenarioRunner.RunAsync(Scenario("""
+            { "id": "j-1", "motionType": "Test/Scripted" },
+            { "id": "j-2", "motionType": "Test/Scripted", "startCondition": "j-1:start" }
+            """), _register.Address);
+        Assert.False(result.Succeeded);
+        Assert.Contains("instruction j-2 (MMU test:Scripted/1.0 at ", result.Error);
+        Assert.Contains("failed at frame 2: its MMU is still running instruction j-1 for avatar avatar", result.Error);
+    }
+
+    [Fact]
+    public async Task A_register_without_an_mmu_list_is_asked_for_its_adapters_instead()
+    {
+        var adapter = await AddAdapterAsync();
+        await using var register = new AdaptersOnlyRegister(adapter.Address);
+        var result = await ScenarioRunner.RunAsync(Scenario("""{ "id": "j-1", "motionType": "Test/Scripted", "properties": { "Frames": "2" } }"""), register.Address);
+        Assert.True(result.Succeeded, result.Error);
+        Assert.Equal(2, result.Frames);
+    }
 }
