@@ -145,4 +145,30 @@ public sealed class ScriptedAdapterTests : IAsyncLifetime
         Assert.True(result.Succeeded, result.Error);
         Assert.Equal(2, result.Frames);
     }
+
+    [Fact]
+    public async Task While_a_higher_instruction_fades_in_the_joints_it_does_not_change_follow_the_lower_one_exactly()
+    {
+        await AddAdapterAsync();
+        var result = await ScenarioRunner.RunAsync(Scenario("""
+            { "id": "arm", "motionType": "Test/Scripted", "properties": { "Joint": "RightElbow", "DegreesPerFrame": "3", "Frames": "30" } },
+            { "id": "neck", "motionType": "Test/Whole", "properties": { "Frames": "10" }, "startCondition": "arm:start + 0.2" }
+            """, """ "priorities": { "Test/Scripted": 0, "Test/Whole": 1 }, """), _register.Address);
+        Assert.True(result.Succeeded, result.Error);
+        var recording = result.Recordings[0];
+        Assert.Equal(8, recording.Events.Single(e => e.InstructionId == "neck" && e.Type == "start").Frame);
+        var layout = new PostureLayout(recording.Avatar);
+        var zero = recording.Frames[0].PostureData;
+        double Turn(MJointType type, int frame)
+        {
+            var joint = layout.Joints.Single(j => j.Type == type);
+            bool Own(int i) => i >= joint.Start && i < joint.Start + joint.Count;
+            return layout.MaxJointTurnDegrees(zero.Select((v, i) => Own(i) ? v : 0).ToList(), recording.Frames[frame].PostureData.Select((v, i) => Own(i) ? v : 0).ToList());
+        }
+
+        // Frame 10: the arm (full weight since frame 6) is at 30°; the neck is half faded in (frame 3 of 6).
+        Assert.Equal(30, Turn(MJointType.RightElbow, 10), 4);
+        Assert.Equal(22.5, Turn(MJointType.C4C5Joint, 10), 4);
+        // Blending the whole posture from the neck's start would have dragged the elbow back to 25.5°.
+    }
 }

@@ -11,15 +11,20 @@ namespace CoSimulation.Tests.Running.Fakes;
 /// An adapter served over real Thrift whose one MMU (<see cref="MmuId"/>, motion type <see cref="MotionType"/>) does
 /// what a test scripts through instruction properties, so failures the bundled MMUs never show can be provoked:
 /// <c>Frames</c> (run length, default 10), <c>ExceptionAtFrame</c>, <c>MoveObject</c> (a scene manipulation in
-/// frame 1). The MMU turns the neck to 45° about X from its first frame on: a jump the co-simulator must fade in.
+/// frame 1), <c>Joint</c> (the MJointType it turns, default C4C5Joint), <c>FromZero</c> (build the output from the zero
+/// posture, ignoring <c>Current</c>, as a MOSIM MMU may), <c>DegreesPerFrame</c> (turn gradually). A second MMU, <see cref="WholeMmuId"/>,
+/// behaves the same, so two can run in parallel on one avatar. The MMU turns the neck to 45° about X from its first frame on: a jump the co-simulator must fade in.
 /// </summary>
 internal sealed class ScriptedAdapter : MMIAdapter.IAsync, IAsyncDisposable
 {
     public const string MmuId = "test:Scripted/1.0";
     public const string MotionType = "Test/Scripted";
+    public const string WholeMmuId = "test:Whole/1.0";
+    public const string WholeMotionType = "Test/Whole";
     private readonly ThriftServer _server;
     private readonly ConcurrentDictionary<string, (MInstruction Instruction, int Frame)> _running = new();
     private readonly ConcurrentDictionary<string, PostureLayout> _layouts = new();
+    private readonly ConcurrentDictionary<string, List<double>> _zero = new();
 
     public ScriptedAdapter()
     {
@@ -44,28 +49,34 @@ internal sealed class ScriptedAdapter : MMIAdapter.IAsync, IAsyncDisposable
     {
         Calls.Enqueue($"Initialize {sessionID}");
         _layouts[sessionID] = new PostureLayout(avatarDescription);
+        var skeleton = new IntermediateSkeleton();
+        skeleton.InitializeAnthropometry(avatarDescription);
+        _zero[sessionID] = skeleton.GetCurrentPostureValues(avatarDescription.AvatarID).PostureData;
         return Task.FromResult(RefuseInitialize ? new MBoolResponse(false) { LogData = ["scripted refusal"] } : new MBoolResponse(true));
     }
 
     public Task<MBoolResponse> AssignInstruction(MInstruction instruction, MSimulationState simulationState, string mmuID, string sessionID, CancellationToken cancellationToken = default)
     {
         Calls.Enqueue($"AssignInstruction {instruction.ID} {sessionID}");
-        _running[sessionID] = (instruction, 0);
+        _running[sessionID + "|" + mmuID] = (instruction, 0);
         return Task.FromResult(new MBoolResponse(true));
     }
 
     public Task<MSimulationResult> DoStep(double time, MSimulationState simulationState, string mmuID, string sessionID, CancellationToken cancellationToken = default)
     {
-        var (instruction, frame) = _running[sessionID];
+        var (instruction, frame) = _running[sessionID + "|" + mmuID];
         frame++;
-        _running[sessionID] = (instruction, frame);
+        _running[sessionID + "|" + mmuID] = (instruction, frame);
         var layout = _layouts[sessionID];
-        var posture = new List<double>(simulationState.Current.PostureData);
-        var neck = layout.Joints.Single(j => j.Type == MJointType.C4C5Joint).Rotation!;
-        var q = MQuaternionExtensions.AngleAxis(45, new MVector3(1, 0, 0));
+        var props = instruction.Properties ?? [];
+        // FromZero: write a whole posture built from the zero posture, as a MOSIM MMU that ignores its input would.
+        var posture = new List<double>(props.ContainsKey("FromZero") ? _zero[sessionID] : simulationState.Current.PostureData);
+        var jointType = props.TryGetValue("Joint", out var name) ? Enum.Parse<MJointType>(name) : MJointType.C4C5Joint;
+        var neck = layout.Joints.Single(j => j.Type == jointType).Rotation!;
+        var degrees = props.TryGetValue("DegreesPerFrame", out var speed) ? Math.Min(45, frame * double.Parse(speed, System.Globalization.CultureInfo.InvariantCulture)) : 45;
+        var q = MQuaternionExtensions.AngleAxis(degrees, new MVector3(1, 0, 0));
         (posture[neck[0]], posture[neck[1]], posture[neck[2]], posture[neck[3]]) = (q.W, q.X, q.Y, q.Z);
         var result = new MSimulationResult(new MAvatarPostureValues(simulationState.Current.AvatarID, posture)) { Events = [], SceneManipulations = [] };
-        var props = instruction.Properties ?? [];
         var frames = props.TryGetValue("Frames", out var f) ? int.Parse(f, System.Globalization.CultureInfo.InvariantCulture) : 10;
         if (frame == 1)
         {
@@ -107,10 +118,14 @@ internal sealed class ScriptedAdapter : MMIAdapter.IAsync, IAsyncDisposable
     }
 
     public Task<List<MMUDescription>> GetLoadableMMUs(CancellationToken cancellationToken = default) =>
-        Task.FromResult(new List<MMUDescription> { new("Scripted", MmuId, "Scripted", MotionType, "C#", "test", "1.0") });
+        Task.FromResult(new List<MMUDescription>
+        {
+            new("Scripted", MmuId, "Scripted", MotionType, "C#", "test", "1.0"),
+            new("Whole", WholeMmuId, "Whole", WholeMotionType, "C#", "test", "1.0"),
+        });
 
     public Task<Dictionary<string, string>> LoadMMUs(List<string> mmus, string sessionID, CancellationToken cancellationToken = default) =>
-        Task.FromResult(mmus.Where(m => m == MmuId).ToDictionary(m => m, m => "instance-1"));
+        Task.FromResult(mmus.Where(m => m is MmuId or WholeMmuId).ToDictionary(m => m, m => "instance-1"));
 
     public Task<Dictionary<string, string>> GetStatus(CancellationToken cancellationToken = default) => Task.FromResult(new Dictionary<string, string> { ["Running"] = "true" });
 
