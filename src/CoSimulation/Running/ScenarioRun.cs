@@ -84,8 +84,9 @@ internal sealed class ScenarioRun : IAsyncDisposable
                 {
                     await session.Client.CloseSession(session.SessionId, close.Token).ConfigureAwait(false);
                 }
-                catch (Exception e) when (e is MmiConnectionException or TException or OperationCanceledException or IOException or ObjectDisposedException)
+                catch (Exception)
                 {
+                    // Closing is best effort: the adapter may be the one that died, and the result matters more.
                 }
             }
         }

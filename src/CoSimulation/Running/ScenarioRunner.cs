@@ -16,6 +16,8 @@ public static class ScenarioRunner
     /// <param name="options">Cross-fade, timeouts and overrides; null for the defaults.</param>
     /// <param name="progress">Receives one report per frame.</param>
     /// <param name="cancellationToken">Stops the run after the current call; the result then says it was cancelled.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="scenario"/> or <paramref name="register"/> is null.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">An option is out of range (a programming error, not a run failure).</exception>
     /// <returns>
     /// The recordings and whether every instruction ended. The run never throws for register, adapter or MMU
     /// failures, nor for cancellation: it stops cleanly and returns <c>Succeeded = false</c> with an
@@ -35,6 +37,16 @@ public static class ScenarioRunner
         if (!(options.CrossFade >= 0) || double.IsInfinity(options.CrossFade))
         {
             throw new ArgumentOutOfRangeException(nameof(options), options.CrossFade, "CrossFade must be a finite number of seconds ≥ 0.");
+        }
+
+        if (options.FrameRate is { } rate && !(rate > 0 && double.IsFinite(rate)))
+        {
+            throw new ArgumentOutOfRangeException(nameof(options), rate, "FrameRate must be a positive number of frames per second.");
+        }
+
+        if (options.MaxDuration is { } duration && !(duration > 0 && double.IsFinite(duration)))
+        {
+            throw new ArgumentOutOfRangeException(nameof(options), duration, "MaxDuration must be a positive number of seconds.");
         }
 
         await using var run = new ScenarioRun(scenario, register, options, progress, cancellationToken);
