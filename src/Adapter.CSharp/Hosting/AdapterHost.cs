@@ -68,6 +68,7 @@ public sealed class AdapterHost : IAsyncDisposable
     {
         ArgumentNullException.ThrowIfNull(options);
         loggers ??= NullLoggerFactory.Instance;
+        ReserveThreadsForMmus();
         var logger = loggers.CreateLogger("MMIAdapterCSharp");
         var shadowRoot = Path.Combine(Path.GetTempPath(), "mmi-adapter-csharp", $"{Environment.ProcessId}-{Guid.NewGuid():N}");
         var catalog = new MmuCatalog(options.MmuRoots, shadowRoot, loggers.CreateLogger("MMIAdapterCSharp.Loading"));
@@ -100,6 +101,22 @@ public sealed class AdapterHost : IAsyncDisposable
         }
 
         return host;
+    }
+
+    /// <summary>
+    /// MMU code is synchronous, so every MMU call in progress holds a pool thread, and one that overruns its budget keeps
+    /// holding it. The pool adds threads only slowly (about two per second) beyond its minimum, which is the core count;
+    /// a couple of slow MMUs on a 2-core machine would then delay every other call, budgets and replies included.
+    /// Raising the minimum lets the pool start threads for them at once.
+    /// </summary>
+    private static void ReserveThreadsForMmus()
+    {
+        ThreadPool.GetMinThreads(out var workers, out var completionPorts);
+        var wanted = Math.Max(workers, 64 + System.Environment.ProcessorCount);
+        if (wanted > workers)
+        {
+            ThreadPool.SetMinThreads(wanted, completionPorts);
+        }
     }
 
     /// <summary>Rescans the MMU roots now instead of waiting for the file-system watcher.</summary>

@@ -23,6 +23,9 @@ internal enum RegisterRemovalReason
 
     /// <summary>It failed <see cref="RegisterOptions.MaxConsecutiveFailures"/> liveness checks in a row.</summary>
     Unreachable,
+
+    /// <summary>Another ID registered at its address: only one process can listen there, so the old entry is stale.</summary>
+    Replaced,
 }
 
 /// <summary>One change of the register, raised by <see cref="RegisterService.Changed"/> after the change took effect.</summary>

@@ -168,7 +168,7 @@ internal sealed class RegisterService : MMIRegisterService.IAsync, IDisposable
         var state = entry.ToState();
         entry.Dispose();
         var what = Describe(entry.Kind);
-        if (reason == RegisterRemovalReason.Unreachable)
+        if (reason is RegisterRemovalReason.Unreachable or RegisterRemovalReason.Replaced)
         {
             _logger.LogWarning("Removed {Kind} {Id} ({Name}) at {Endpoint}: {Detail}", what, state.Id, state.Name, state.Endpoint, detail);
         }
@@ -277,6 +277,7 @@ internal sealed class RegisterService : MMIRegisterService.IAsync, IDisposable
         var now = _time.GetUtcNow();
         RegisteredEntry entry;
         RegisterChangeKind change;
+        RegisteredEntry[] replaced;
         lock (_lock)
         {
             if (_disposed)
@@ -285,6 +286,9 @@ internal sealed class RegisterService : MMIRegisterService.IAsync, IDisposable
             }
 
             var entries = kind == RegisterEntryKind.Adapter ? _adapters : _services;
+            // A process that restarted on the same port with a new ID (as our adapter does) still answers the old entry's
+            // liveness checks, so the old entry would never leave on its own.
+            replaced = entries.Values.Where(e => e.Key.Host == key.Host && e.Key.Port == key.Port && e.Key.Id != key.Id).ToArray();
             if (entries.TryGetValue(key, out var existing))
             {
                 existing.Update(adapter, service, now);
@@ -305,6 +309,11 @@ internal sealed class RegisterService : MMIRegisterService.IAsync, IDisposable
                 // A new adapter, or one that restarted (maybe with other MMUs): the cached MMU list is out of date.
                 Interlocked.Increment(ref _adapterVersion);
             }
+        }
+
+        foreach (var stale in replaced)
+        {
+            Remove(stale, RegisterRemovalReason.Replaced, $"{what} {id} registered at its address {stale.Endpoint}.");
         }
 
         var state = entry.ToState();

@@ -127,10 +127,38 @@ public sealed class BadInputTests : IAsyncLifetime
         Assert.Equal(state.Current.PostureData, late.Posture.PostureData);
 
         var busy = await _client.ExecuteFunction("echo", [], Mmu, Session).ContinueWith(t => t.Exception?.InnerException);
-        Assert.Contains("still running DoStep", Assert.IsType<TApplicationException>(busy).Message);
+        Assert.True(Assert.IsType<TApplicationException>(busy).Message.Contains("still running DoStep", StringComparison.Ordinal), busy.Message);
 
         await Task.Delay(1500);
         Assert.Equal(new Dictionary<string, string> { ["x"] = "1" }, await _client.ExecuteFunction("echo", new() { ["x"] = "1" }, Mmu, Session));
+    }
+
+    [Fact]
+    public async Task Overrunning_mmus_in_other_sessions_do_not_delay_a_healthy_one()
+    {
+        // Each overrunning MMU keeps a pool thread; with only the core count of threads the healthy call would queue
+        // behind them until the pool grows (about half a second per thread).
+        const int stuck = 6;
+        var clients = new List<(MMIAdapter.Client Client, string Session)>();
+        for (var i = 0; i < stuck; i++)
+        {
+            var client = await _adapter.ConnectAsync();
+            var session = $"stuck-{i}:a";
+            await Sessions.OpenAsync(client, session, Mmu);
+            await client.AssignInstruction(Postures.Instruction($"s-{i}", ("SleepMs", "3000")), Postures.State("a"), Mmu, session);
+            clients.Add((client, session));
+        }
+
+        await Sessions.OpenAsync(_client, Session, Mmu);
+        await _client.AssignInstruction(Postures.Instruction("healthy", ("Steps", "10")), Postures.State(), Mmu, Session);
+        var overruns = clients.Select(c => c.Client.DoStep(0.1, Postures.State("a"), Mmu, c.Session)).ToArray();
+        await Task.Delay(100);
+        var watch = System.Diagnostics.Stopwatch.StartNew();
+        var result = await _client.DoStep(0.1, Postures.State(), Mmu, Session);
+        var healthy = watch.Elapsed;
+        Assert.All(await Task.WhenAll(overruns), r => Assert.Contains("did not return", r.LogData[0]));
+        Assert.Equal(1, result.Posture.PostureData[0]);
+        Assert.True(healthy < TimeSpan.FromMilliseconds(700), $"the healthy DoStep took {healthy.TotalMilliseconds:0} ms");
     }
 
     [Fact]

@@ -24,6 +24,18 @@ public class RegisterSemanticsTests
     }
 
     [Fact]
+    public async Task A_new_id_at_the_address_of_another_entry_replaces_it()
+    {
+        // An adapter restarted on its port with a fresh ID answers the old entry's liveness checks; only one process can
+        // listen on a port, so the old entry must go when the new one registers.
+        await using var register = TestRegister.Start();
+        await register.Client.RegisterAdapter(Peers.AdapterDescription("before-restart", First));
+        await register.Client.RegisterAdapter(Peers.AdapterDescription("elsewhere", Second));
+        Assert.True((await register.Client.RegisterAdapter(Peers.AdapterDescription("after-restart", First))).Successful);
+        Assert.Equal(["elsewhere", "after-restart"], (await register.Client.GetRegisteredAdapters("")).Select(a => a.ID));
+    }
+
+    [Fact]
     public async Task Registering_the_same_ID_and_address_again_updates_the_entry_in_place()
     {
         await using var register = TestRegister.Start();
