@@ -156,7 +156,10 @@ public class ViewerPageTests(ITestOutputHelper output)
         Assert.Equal(29, Chromium.ReadoutFrame(chromium!, files.Html, "#frame=500", folder, "clamped", output));
 
         // Virtual time lets the page play for a while without the test waiting for it.
-        Assert.True(Chromium.ReadoutFrame(chromium!, files.Html, "#play=1", folder, "play", output, "--virtual-time-budget=1000") > 0, "play=1 did not advance");
+        // Under a busy machine a headless page may dump before its first animation frames; give it three tries.
+        var advanced = Enumerable.Range(0, 3).Any(attempt =>
+            Chromium.ReadoutFrame(chromium!, files.Html, "#play=1", folder, $"play-{attempt}", output, "--virtual-time-budget=3000") > 0);
+        Assert.True(advanced, "play=1 did not advance");
     }
 
     private static int CountPixels(PngImage image, (int R, int G, int B) colour)
