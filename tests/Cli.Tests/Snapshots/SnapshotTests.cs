@@ -183,18 +183,5 @@ public sealed class SnapshotTests
     private static string Anonymise(string text, TempFolder temp) =>
         text.Replace(temp.Path.Replace("\\", "\\\\"), "<dir>").Replace(temp.Path, "<dir>");
 
-    private static void Verify(string name, string actual, [CallerFilePath] string source = "")
-    {
-        var folder = Path.GetDirectoryName(source)!;
-        var approved = Path.Combine(folder, name + ".approved.txt");
-        var received = Path.Combine(folder, name + ".received.txt");
-        var expected = File.Exists(approved) ? File.ReadAllText(approved) : null;
-        if (expected != actual.Replace("\r\n", "\n"))
-        {
-            File.WriteAllText(received, actual);
-            Assert.Fail($"{name} differs from {approved}; review {received} and copy it over the approved file if the change is intended.");
-        }
-
-        File.Delete(received);
-    }
+    private static void Verify(string name, string actual, [CallerFilePath] string source = "") => MMI.Tests.ApprovedFiles.Verify(name, actual, source);
 }
