@@ -6,7 +6,7 @@ using MMICSharp.Common;
 
 namespace Cli.Tests.Run;
 
-/// <summary>The parts of <c>mmi run</c> that do not need the engine: progress lines, the summary, a missing file.</summary>
+/// <summary><c>mmi run</c>: the demo end to end with the launcher hosted in-process, and the parts around the engine.</summary>
 public sealed class RunCommandTests
 {
     [Fact]
@@ -42,6 +42,28 @@ public sealed class RunCommandTests
         Assert.Contains("Frames:       40", summary);
         Assert.Contains("Wall time:    1.23 s", summary);
         Assert.Contains("demo.events.jsonl", summary);
+    }
+
+    [Fact]
+    public void The_readme_demo_runs_end_to_end_and_writes_every_output()
+    {
+        using var temp = new TempFolder();
+        var environment = temp.Combine("Environment");
+        MMILauncher.Environment.EnvironmentLayout.InitializeFrom(Path.Combine(MMI.Tests.RepositoryPaths.Root, "artifacts", "Environment"), environment, overwrite: false);
+        var scenario = Path.Combine(MMI.Tests.RepositoryPaths.Root, "samples", "scenarios", "demo.json");
+        var (exit, output) = Snapshots.SnapshotTests.Invoke(["run", scenario, "--env", environment, "--out", temp.Combine("out")]);
+        Assert.True(exit == 0, output);
+        Assert.Contains("Scenario demo: succeeded", output);
+        foreach (var file in new[] { "demo.bvh", "demo.csv", "demo.events.jsonl", "demo.html" })
+        {
+            Assert.True(new FileInfo(temp.Combine(Path.Combine("out", file))).Length > 0, file);
+        }
+
+        var events = File.ReadAllLines(temp.Combine(Path.Combine("out", "demo.events.jsonl")))
+            .Select(l => System.Text.Json.JsonDocument.Parse(l).RootElement)
+            .Select(e => $"{e.GetProperty("instruction").GetString()}:{e.GetProperty("event").GetString()}")
+            .ToArray();
+        Assert.Equal(["reach-1:start", "reach-1:stroke_end", "reach-1:end", "nod-1:start", "nod-1:ready", "nod-1:end"], events);
     }
 
     [Fact]
