@@ -10,7 +10,7 @@ using MMIStandard;
 
 namespace MMILauncher.Hosting;
 
-/// <summary>The <c>mmi-launcher</c> command line: <c>run</c>, <c>status</c>, <c>env init</c> and <c>demo</c>.</summary>
+/// <summary>The <c>mmi-launcher</c> command line: <c>run</c>, <c>status</c> and <c>env init</c>.</summary>
 internal static class LauncherCommandLine
 {
     public static RootCommand Build()
@@ -19,7 +19,6 @@ internal static class LauncherCommandLine
         root.Subcommands.Add(RunCommand());
         root.Subcommands.Add(StatusCommand());
         root.Subcommands.Add(EnvCommand());
-        root.Subcommands.Add(DemoCommand());
         return root;
     }
 
@@ -121,19 +120,6 @@ internal static class LauncherCommandLine
         return new Command("env", "Manage environment folders.") { init };
     }
 
-    private static Command DemoCommand()
-    {
-        var env = new Option<string?>("--env") { Description = "The environment to start. Defaults to the one the build bundled next to the launcher (Environment/)." };
-        var output = new Option<string>("--out") { Description = "Folder the demo writes nod-and-shake.csv and events.jsonl to.", DefaultValueFactory = _ => Path.Combine("artifacts", "demo") };
-        var address = AddressOption("--address", "Where the register listens, ip:port; port 0 is a free port.", new MIPAddress("127.0.0.1", 0), listen: true);
-        var command = new Command("demo", "Start the environment, nod and shake the default avatar's head through the register and the C# adapter, write the result, stop.")
-        {
-            env, output, address,
-        };
-        command.SetAction((parse, token) => RunDemoAsync(parse.GetValue(env) ?? EnvironmentLayout.BundledRoot, parse.GetValue(output)!, Value(parse, address, new MIPAddress("127.0.0.1", 0)), token));
-        return command;
-    }
-
     private static async Task<int> RunEnvironmentAsync(string environment, MIPAddress address, LogLevel level, CancellationToken token)
     {
         var inPlace = !Console.IsOutputRedirected;
@@ -191,47 +177,6 @@ internal static class LauncherCommandLine
 
         Console.Out.WriteLine("Stopped.");
         return 0;
-    }
-
-    private static async Task<int> RunDemoAsync(string environment, string output, MIPAddress address, CancellationToken token)
-    {
-        using var loggers = LoggerFactory.Create(builder =>
-        {
-            builder.SetMinimumLevel(LogLevel.Warning);
-            AddConsole(builder);
-        });
-        if (!Directory.Exists(environment))
-        {
-            Console.Error.WriteLine($"The environment {environment} does not exist; build the solution (dotnet build MMI.sln) or pass --env.");
-            return 1;
-        }
-
-        Console.Out.WriteLine($"Starting the environment {Path.GetFullPath(environment)} …");
-        await using var host = LauncherHost.Start(new LauncherOptions { Environment = environment, RegisterAddress = address }, loggers);
-        try
-        {
-            var outcome = await NodAndShakeDemo.RunAsync(host.RegisterAddress, output, Console.Out, TimeSpan.FromSeconds(60), token).ConfigureAwait(false);
-            await using var collector = new StatusCollector(host.RegisterAddress);
-            Console.Out.Write(StatusTable.Render(await host.SnapshotAsync(collector, token).ConfigureAwait(false)));
-            Console.Out.WriteLine($"Events: {string.Join(", ", outcome.Events)}");
-            Console.Out.WriteLine($"Neck angles of {outcome.Frames} frames: {Path.GetFullPath(outcome.CsvPath)}");
-            Console.Out.WriteLine($"Events log: {Path.GetFullPath(outcome.EventsPath)}");
-            return 0;
-        }
-        catch (Exception e) when (e is TimeoutException or InvalidOperationException or MmiConnectionException)
-        {
-            Console.Error.WriteLine($"The demo failed: {e.Message}");
-            foreach (var child in host.Children.Where(c => c.Tail.Count > 0))
-            {
-                Console.Error.WriteLine($"Last output of {child.Entry.Name} ({child.LogFile}):");
-                foreach (var line in child.Tail.TakeLast(10))
-                {
-                    Console.Error.WriteLine("    " + line);
-                }
-            }
-
-            return 1;
-        }
     }
 
     private static void AddConsole(ILoggingBuilder builder) => builder.AddSimpleConsole(o =>

@@ -10,6 +10,8 @@ namespace Launcher.Tests.Hosting;
 /// <summary>The launcher with the real bundled C# adapter as a child process.</summary>
 public sealed class LauncherHostTests
 {
+    private const string NodAndShakeId = "mmi.net:NodAndShake/1.0";
+
     private static LauncherOptions Options(TestEnvironment environment, int firstPort) => new()
     {
         Environment = environment.Root,
@@ -52,9 +54,9 @@ public sealed class LauncherHostTests
         using var environment = new TestEnvironment();
         await using var host = LauncherHost.Start(Options(environment, 23100), NullLoggerFactory.Instance);
         await using var register = new MMIRegisterServiceClient(host.RegisterAddress);
-        var mmus = await EventuallyAsync(() => register.GetAvailableMMUs(""), m => m.Keys.Any(d => d.ID == NodAndShakeDemo.MmuId), TimeSpan.FromSeconds(40), "NodAndShake available");
+        var mmus = await EventuallyAsync(() => register.GetAvailableMMUs(""), m => m.Keys.Any(d => d.ID == NodAndShakeId), TimeSpan.FromSeconds(40), "NodAndShake available");
         var adapter = Assert.Single(host.Children);
-        Assert.Equal($"127.0.0.1:{adapter.Port}", $"{mmus.Single(m => m.Key.ID == NodAndShakeDemo.MmuId).Value[0].Address}:{adapter.Port}");
+        Assert.Equal($"127.0.0.1:{adapter.Port}", $"{mmus.Single(m => m.Key.ID == NodAndShakeId).Value[0].Address}:{adapter.Port}");
         var firstId = Assert.Single(await register.GetRegisteredAdapters("")).ID;
 
         var pid = adapter.ProcessId!.Value;
@@ -94,18 +96,5 @@ public sealed class LauncherHostTests
         await using var collector = new StatusCollector(host.RegisterAddress);
         var snapshot = await EventuallyAsync(() => host.SnapshotAsync(collector), s => s.Executables.Any(e => e.State == "registered"), TimeSpan.FromSeconds(40), "registration");
         Assert.Contains(snapshot.Problems, p => p.Contains("Broken"));
-    }
-
-    [Fact]
-    public async Task The_demo_nods_and_shakes_through_the_register_and_writes_its_output()
-    {
-        using var environment = new TestEnvironment();
-        await using var host = LauncherHost.Start(Options(environment, 23700), NullLoggerFactory.Instance);
-        var output = Path.Combine(environment.Root, "demo-out");
-        var outcome = await NodAndShakeDemo.RunAsync(host.RegisterAddress, output, TextWriter.Null, TimeSpan.FromSeconds(40), CancellationToken.None);
-        Assert.Equal(["nod:start", "nod:ready", "nod:end", "shake:start", "shake:ready", "shake:end"], outcome.Events);
-        var lines = File.ReadAllLines(outcome.CsvPath);
-        Assert.Equal(outcome.Frames + 1, lines.Length);
-        Assert.Equal(6, File.ReadAllLines(outcome.EventsPath).Length);
     }
 }

@@ -15,7 +15,6 @@ public sealed class SnapshotTests
     [InlineData("status", new[] { "status", "--help" })]
     [InlineData("env", new[] { "env", "--help" })]
     [InlineData("env-init", new[] { "env", "init", "--help" })]
-    [InlineData("demo", new[] { "demo", "--help" })]
     public void Help(string name, string[] args)
     {
         var output = new StringWriter();
