@@ -1,5 +1,4 @@
 using System.CommandLine;
-using System.Runtime.CompilerServices;
 using MMICli;
 
 namespace Cli.Tests.Snapshots;
@@ -183,5 +182,5 @@ public sealed class SnapshotTests
     private static string Anonymise(string text, TempFolder temp) =>
         text.Replace(temp.Path.Replace("\\", "\\\\"), "<dir>").Replace(temp.Path, "<dir>");
 
-    private static void Verify(string name, string actual, [CallerFilePath] string source = "") => MMI.Tests.ApprovedFiles.Verify(name, actual, source);
+    private static void Verify(string name, string actual) => MMI.Tests.ApprovedFiles.Verify("tests/Cli.Tests/Snapshots", name, actual);
 }

@@ -1,5 +1,4 @@
 using System.CommandLine;
-using System.Runtime.CompilerServices;
 using MMI.Tests;
 using MMILauncher.Hosting;
 using MMILauncher.Status;
@@ -69,5 +68,5 @@ public sealed class SnapshotTests
         Assert.True(output.ToString().Contains($"\u001b[{lines}F\u001b[J", StringComparison.Ordinal), "no cursor-up and clear sequence");
     }
 
-    private static void Verify(string name, string actual, [CallerFilePath] string source = "") => MMI.Tests.ApprovedFiles.Verify(name, actual, source);
+    private static void Verify(string name, string actual) => MMI.Tests.ApprovedFiles.Verify("tests/Launcher.Tests/Snapshots", name, actual);
 }
