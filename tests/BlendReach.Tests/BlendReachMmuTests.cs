@@ -181,11 +181,11 @@ public class BlendReachMmuTests
     }
 
     [Fact]
-    public void Description_json_matches_the_attributes()
+    public void The_built_description_json_is_what_the_attributes_generate()
     {
-        var path = Path.Combine(RepositoryPaths.Root, "src", "MMUs", "BlendReach", "description.json");
+        var path = Path.Combine(RepositoryPaths.Root, "artifacts", "mmus", "BlendReach", "description.json");
         var expected = Manifest.Write(MMUDescriptionGenerator.FromType(typeof(BlendReachMMU), "BlendReach.dll"));
-        Assert.Equal(expected, Manifest.Write(Manifest.ReadMmuDescription(path)));
+        Assert.Equal(expected, File.ReadAllText(path));
         Assert.Equal("mmi.net:BlendReach/1.0", Manifest.ReadMmuDescription(path).ID);
     }
 

@@ -9,18 +9,16 @@ namespace NodAndShake.Tests;
 
 public class DescriptionTests
 {
-    private static string SourceDescription => Path.Combine(RepositoryPaths.Root, "src", "MMUs", "NodAndShake", "description.json");
-
     private static string PackageFolder => Path.Combine(RepositoryPaths.Root, "artifacts", "mmus", "NodAndShake");
 
-    [Fact]
-    public void The_hand_written_description_equals_what_the_attributes_generate()
-    {
-        var written = Manifest.ReadMmuDescription(SourceDescription);
-        var generated = MMUDescriptionGenerator.FromType(typeof(NodAndShakeMMU), "NodAndShake.dll");
-        Assert.Equal(Manifest.Write(generated), Manifest.Write(written));
+    private static string SourceDescription => Path.Combine(PackageFolder, Manifest.FileName);
 
-        // The file is kept in the canonical form too, so a diff of it shows real changes only.
+    [Fact]
+    public void The_built_description_is_what_the_attributes_generate()
+    {
+        // No description.json is written by hand: the build writes it from the class (MMI.Build.targets).
+        Assert.False(File.Exists(Path.Combine(RepositoryPaths.Root, "src", "MMUs", "NodAndShake", Manifest.FileName)));
+        var generated = MMUDescriptionGenerator.FromType(typeof(NodAndShakeMMU), "NodAndShake.dll");
         Assert.Equal(Manifest.Write(generated), File.ReadAllText(SourceDescription));
     }
 
@@ -45,14 +43,13 @@ public class DescriptionTests
     }
 
     [Fact]
-    public void The_built_package_opens_without_errors_and_carries_the_source_description()
+    public void The_built_package_opens_without_errors()
     {
         var package = MmuPackage.Open(PackageFolder);
         Assert.True(package.Validation.IsValid, string.Join("\n", package.Validation.Diagnostics));
         Assert.Empty(package.Validation.Warnings);
         Assert.Equal("NodAndShake.dll", package.AssemblyFile.RelativePath);
         Assert.Equal("mmi.net:NodAndShake/1.0", package.Description.ID);
-        Assert.Equal(File.ReadAllBytes(SourceDescription), File.ReadAllBytes(Path.Combine(PackageFolder, Manifest.FileName)));
         Assert.DoesNotContain(package.Files, f => f.RelativePath.StartsWith("MMICSharp", StringComparison.Ordinal) || f.RelativePath.StartsWith("MMIStandard", StringComparison.Ordinal));
     }
 

@@ -18,7 +18,6 @@ internal static class Program
           picture [--clips DIR] [--out docs/images/reach-table.png]  draw the table's points around the avatar
           stats   [--clips DIR]                                clip end points, per-clip turn rates, grid spacing
           profile NAME                                         per-frame arm turn of one synthesised clip (tuning)
-          describe                                             print the description.json the MMU's attributes imply
         """;
 
     public static int Main(string[] args)
@@ -48,10 +47,6 @@ internal static class Program
                 ReachTableBuilder.BuildFromClips(clips, output);
                 Console.WriteLine($"Wrote {output}");
                 break;
-            case "describe":
-                // Prints what the MMU's attributes say, to compare with the hand-written description.json.
-                Console.Write(MMICSharp.Manifests.Manifest.Write(MMICSharp.Common.Attributes.MMUDescriptionGenerator.FromType(typeof(BlendReachMMU), "BlendReach.dll")));
-                return 0;
             case "profile":
                 Profile(args.Length > 1 ? args[1] : "across-up");
                 return 0;

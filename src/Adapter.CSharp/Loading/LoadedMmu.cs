@@ -1,5 +1,6 @@
 using System.Reflection;
 using MMICSharp.Common;
+using MMICSharp.Packages;
 using MMIStandard;
 
 namespace MMIAdapterCSharp.Loading;

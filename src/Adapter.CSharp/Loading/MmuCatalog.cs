@@ -231,7 +231,7 @@ internal sealed class MmuCatalog : IDisposable
         {
             var extracted = package.ExtractTo(shadow);
             var assemblyPath = Path.Combine(shadow, extracted.AssemblyFile.RelativePath);
-            context = new MmuLoadContext($"MMU {description.ID} ({path})", assemblyPath, SharedAssemblies.Names);
+            context = new MmuLoadContext($"MMU {description.ID} ({path})", assemblyPath);
             var assembly = context.LoadFromAssemblyPath(assemblyPath);
             var type = FindUnitType(assembly, description);
             ProbeConstructor(type);
