@@ -8,18 +8,44 @@ namespace MMICSharp.Manifests;
 /// what to do with the findings (the package loader refuses errors and keeps warnings).
 /// </summary>
 /// <remarks>
-/// Errors (the MMU cannot be used): a blank Name, ID, AssemblyName, Language or MotionType; an AssemblyName without
-/// extension, with an absolute path or with <c>..</c>; a dependency without ID, MinVersion or MaxVersion (the Thrift
-/// writer refuses those); a parameter without Name; a <c>null</c> list entry.
+/// Errors (the MMU cannot be used): a blank Name, ID, AssemblyName, Language or MotionType; in an MMU manifest, a
+/// Language no adapter knows (see <see cref="MmuLanguages"/>: no adapter would load the MMU; for adapters and
+/// services only a warning); an AssemblyName without extension, with an
+/// absolute path or with <c>..</c>; a dependency without ID, MinVersion or MaxVersion (the Thrift writer refuses
+/// those); a parameter without Name, with leading or trailing white space in its Name, declared twice (names compared
+/// exactly, in Parameters and in SceneParameters separately), or without Type; an enumeration Type
+/// (<c>{Left,Right}</c>) with unbalanced or misplaced braces, no options, a blank option or an option given twice; a
+/// <c>null</c> list entry.
 /// <para>Warnings (works, but not as recommended): leading or trailing white space in the ID (the trimmed ID is used,
 /// see <see cref="ManifestValidationResult.Id"/>); an ID that is a GUID (what MOSIM's generator writes) or that does not
 /// follow the recommended form <c>vendor-domain-or-email:Name/Version</c>, or whose Name/Version parts differ from the
-/// Name and Version fields; an unknown Language (see <see cref="MmuLanguages"/>); a blank Author or Version; blank
-/// parameter types, events or property keys; duplicate parameter names; a MinVersion above MaxVersion; URLs that are
-/// not absolute http(s) addresses.</para>
+/// Name and Version fields; a blank Author or Version; a parameter Type that is neither an enumeration nor one of
+/// <see cref="KnownParameterTypes"/>; blank events or property keys; a MinVersion above MaxVersion; URLs that are not
+/// absolute http(s) addresses.</para>
 /// </remarks>
 public static partial class ManifestValidator
 {
+    /// <summary>
+    /// The parameter types MOSIM's MMUs and tools declare (compared ignoring case): the scalars <c>ID</c>, <c>string</c>,
+    /// <c>bool</c>, <c>int</c>, <c>float</c>, <c>double</c>, <c>long</c>; the MMI types passed by ID or value
+    /// (<c>MVector3</c>, <c>MVector2</c>, <c>MQuaternion</c>, <c>MTransform</c>, <c>MGeometryConstraint</c>,
+    /// <c>MConstraint</c>, <c>MSceneObject</c>, <c>MAvatarPostureValues</c>, <c>MPathConstraint</c>,
+    /// <c>MJointConstraint</c>, <c>MJointPathConstraint</c>, <c>MTranslationConstraint</c>, <c>MRotationConstraint</c>, <c>MVelocityConstraint</c>,
+    /// <c>MAccelerationConstraint</c>, <c>MPostureConstraint</c>, <c>MInstruction</c>) and the short forms
+    /// <c>Vector3</c>, <c>Vector2</c>, <c>Quaternion</c>, <c>Transform</c>. Any other Type except an enumeration
+    /// <c>{A,B,C}</c> is a warning: tools that build instructions from the manifest cannot offer a value for it.
+    /// </summary>
+    public static IReadOnlyCollection<string> KnownParameterTypes => ParameterTypes;
+
+    private static readonly HashSet<string> ParameterTypes = new(StringComparer.OrdinalIgnoreCase)
+    {
+        "ID", "string", "bool", "int", "float", "double", "long",
+        "MVector3", "MVector2", "MQuaternion", "MTransform", "MGeometryConstraint", "MConstraint", "MSceneObject",
+        "MAvatarPostureValues", "MPathConstraint", "MJointConstraint", "MJointPathConstraint", "MTranslationConstraint", "MRotationConstraint",
+        "MVelocityConstraint", "MAccelerationConstraint", "MPostureConstraint", "MInstruction",
+        "Vector3", "Vector2", "Quaternion", "Transform",
+    };
+
     /// <summary>Checks an MMU manifest.</summary>
     /// <param name="description">The manifest (not changed).</param>
     /// <returns>The findings and the ID to use.</returns>
@@ -30,7 +56,7 @@ public static partial class ManifestValidator
         Required(found, description.Name, nameof(MMUDescription.Name), "the human-readable name of the MMU");
         var id = CheckId(found, description.ID, description.Name, description.Version, recommendForm: true);
         CheckAssemblyName(found, description.AssemblyName, description.Language);
-        CheckLanguage(found, description.Language);
+        CheckLanguage(found, description.Language, unknownIsError: true);
         Required(found, description.MotionType, nameof(MMUDescription.MotionType), "the motion type used to route instructions, for example \"Pose/Reach\"");
         Recommended(found, description.Author, nameof(MMUDescription.Author));
         Recommended(found, description.Version, nameof(MMUDescription.Version));
@@ -68,7 +94,7 @@ public static partial class ManifestValidator
         var found = new List<ManifestDiagnostic>();
         Required(found, description.Name, nameof(MExecutableDescription.Name), "the human-readable name");
         var id = CheckId(found, description.ID, description.Name, description.Version, recommendForm: false);
-        CheckLanguage(found, description.Language);
+        CheckLanguage(found, description.Language, unknownIsError: false);
         Required(found, description.ExecutableName, nameof(MExecutableDescription.ExecutableName), "the file the launcher starts, with its extension");
         if (!string.IsNullOrWhiteSpace(description.ExecutableName))
         {
@@ -188,9 +214,19 @@ public static partial class ManifestValidator
         return true;
     }
 
-    private static void CheckLanguage(List<ManifestDiagnostic> found, string? language)
+    private static void CheckLanguage(List<ManifestDiagnostic> found, string? language, bool unknownIsError)
     {
-        if (Required(found, language, "Language", "the language that selects the adapter, for example \"C#\"") && MmuLanguages.Canonicalize(language) is null)
+        if (!Required(found, language, "Language", "the language that selects the adapter, for example \"C#\"") || MmuLanguages.Canonicalize(language) is not null)
+        {
+            return;
+        }
+
+        // An MMU in an unknown language is never loaded; an adapter or service in a new language is how new languages arrive.
+        if (unknownIsError)
+        {
+            Error(found, "Language", $"\"{language}\" is not a known language, so no adapter loads the MMU. Known: {string.Join(", ", MmuLanguages.KnownSpellings)}.");
+        }
+        else
         {
             Warn(found, "Language", $"\"{language}\" is not a known language; no adapter may load it. Known: {string.Join(", ", MmuLanguages.KnownSpellings)}.");
         }
@@ -249,16 +285,62 @@ public static partial class ManifestValidator
             {
                 Error(found, path + ".Name", "a parameter needs a Name; instructions pass values by this name.");
             }
+            else if (parameter.Name.Trim().Length != parameter.Name.Length)
+            {
+                Error(found, path + ".Name", $"the parameter name \"{parameter.Name}\" has leading or trailing white space; instructions would have to repeat it exactly. Remove it.");
+            }
             else if (!seen.Add(parameter.Name))
             {
-                Warn(found, path + ".Name", $"the parameter \"{parameter.Name}\" is declared more than once.");
+                // Instruction properties are a dictionary: two declarations of one name cannot both be given a value.
+                Error(found, path + ".Name", $"the parameter \"{parameter.Name}\" is declared more than once; instructions can pass only one value per name.");
             }
 
-            if (string.IsNullOrWhiteSpace(parameter.Type))
-            {
-                Warn(found, path + ".Type", "a parameter should say its type (for example \"ID\", \"bool\" or \"{Left,Right}\").");
-            }
+            CheckParameterType(found, parameter.Type, path + ".Type");
         });
+    }
+
+    private static void CheckParameterType(List<ManifestDiagnostic> found, string? type, string field)
+    {
+        if (string.IsNullOrWhiteSpace(type))
+        {
+            Error(found, field, "a parameter needs a Type (for example \"ID\", \"bool\", \"float\" or \"{Left,Right}\").");
+            return;
+        }
+
+        var trimmed = type.Trim();
+        if (trimmed.Contains('{') || trimmed.Contains('}'))
+        {
+            CheckEnumeration(found, type, trimmed, field);
+            return;
+        }
+
+        if (!ParameterTypes.Contains(trimmed))
+        {
+            Warn(found, field, $"\"{type}\" is neither a known MOSIM parameter type ({string.Join(", ", ParameterTypes)}) nor an enumeration like \"{{Left,Right}}\".");
+        }
+    }
+
+    private static void CheckEnumeration(List<ManifestDiagnostic> found, string type, string trimmed, string field)
+    {
+        var inner = trimmed.Length >= 2 && trimmed[0] == '{' && trimmed[^1] == '}' ? trimmed[1..^1] : null;
+        if (inner is null || inner.Contains('{') || inner.Contains('}'))
+        {
+            Error(found, field, $"\"{type}\" is not a well-formed enumeration; write the options inside one pair of braces, for example \"{{Left,Right}}\".");
+            return;
+        }
+
+        var options = inner.Split(',').Select(o => o.Trim()).ToArray();
+        if (options.Any(o => o.Length == 0))
+        {
+            Error(found, field, $"the enumeration \"{type}\" has a blank option; give each option a name, for example \"{{Left,Right}}\".");
+            return;
+        }
+
+        var duplicates = options.GroupBy(o => o, StringComparer.Ordinal).Where(g => g.Count() > 1).Select(g => g.Key).ToArray();
+        if (duplicates.Length > 0)
+        {
+            Error(found, field, $"the enumeration \"{type}\" lists {string.Join(", ", duplicates.Select(d => $"\"{d}\""))} more than once.");
+        }
     }
 
     private static void CheckProperties(List<ManifestDiagnostic> found, Dictionary<string, string>? properties, string field)

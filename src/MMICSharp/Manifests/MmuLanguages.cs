@@ -13,8 +13,8 @@ namespace MMICSharp.Manifests;
 /// <item><term><c>C++</c></term><description><c>C++</c>, <c>CPP</c>, <c>CXX</c></description></item>
 /// <item><term><c>Java</c></term><description><c>Java</c></description></item>
 /// </list>
-/// Anything else is reported as a warning by <see cref="ManifestValidator"/>, because an adapter written later may
-/// understand it.
+/// Anything else is reported as an error by <see cref="ManifestValidator"/>: no adapter would load the MMU, so a
+/// misspelt Language is found when the package is built rather than when nothing serves it.
 /// </remarks>
 public static class MmuLanguages
 {

@@ -63,9 +63,8 @@ public class ManifestValidatorTests
         Assert.True(result.IsValid);
         Assert.Equal("mueller-robotik.example:ReachMMU/1.2.0", result.Id);
         Assert.Contains("white space", Single(result, "ID", ManifestSeverity.Warning).Message);
-        Assert.Contains("Fortran", Single(result, "Language", ManifestSeverity.Warning).Message);
         Single(result, "Author", ManifestSeverity.Warning);
-        Assert.Equal(3, result.Diagnostics.Count);
+        Assert.Equal(2, result.Diagnostics.Count);
     }
 
     [Fact]
@@ -178,7 +177,7 @@ public class ManifestValidatorTests
     {
         var d = Valid();
         d.Dependencies = [new MDependency("ik", MDependencyType.Service, new MVersion(3), new MVersion(2))];
-        d.Parameters = [new MParameter("Hand", "", "", false), new MParameter("Hand", "{Left,Right}", "", false)];
+        d.Parameters = [new MParameter("Hand", "Hand", "", false), new MParameter("Side", "{Left,Right}", "", false)];
         d.Events = ["start", " "];
         d.MmuUrl = "mmu.example/reach";
         d.UpdateUrl = "https://mmu.example/update";
@@ -188,8 +187,96 @@ public class ManifestValidatorTests
 
         Assert.True(result.IsValid);
         Assert.Equal(
-            new[] { "Prerequisites[0].ID", "Dependencies[0]", "Events[1]", "Parameters[0].Type", "Parameters[1].Name", "MmuUrl" },
+            new[] { "Prerequisites[0].ID", "Dependencies[0]", "Events[1]", "Parameters[0].Type", "MmuUrl" },
             result.Warnings.Select(w => w.Field));
+    }
+
+    [Fact]
+    public void An_unknown_MMU_language_is_an_error()
+    {
+        var d = Valid();
+        d.Language = "Fortran";
+
+        var result = Manifest.Validate(d);
+
+        Assert.False(result.IsValid);
+        Assert.Contains("Fortran", Single(result, "Language", ManifestSeverity.Error).Message);
+    }
+
+    [Theory]
+    [InlineData("", "needs a Type")]
+    [InlineData("   ", "needs a Type")]
+    [InlineData("{Left,Right", "not a well-formed enumeration")]
+    [InlineData("Left,Right}", "not a well-formed enumeration")]
+    [InlineData("{Left,{Right}}", "not a well-formed enumeration")]
+    [InlineData("{}", "blank option")]
+    [InlineData("{Left,,Right}", "blank option")]
+    [InlineData("{Left, }", "blank option")]
+    [InlineData("{Left,Right,Left}", "\"Left\" more than once")]
+    public void A_malformed_parameter_type_is_an_error(string type, string reason)
+    {
+        var d = Valid();
+        d.Parameters = [new MParameter("Hand", type, "", false)];
+
+        Assert.Contains(reason, Single(Manifest.Validate(d), "Parameters[0].Type", ManifestSeverity.Error).Message);
+    }
+
+    [Theory]
+    [InlineData("ID")]
+    [InlineData("bool")]
+    [InlineData("int")]
+    [InlineData("float")]
+    [InlineData("string")]
+    [InlineData("MVector3")]
+    [InlineData("Vector3")]
+    [InlineData("MTransform")]
+    [InlineData("MGeometryConstraint")]
+    [InlineData("MSceneObject")]
+    [InlineData(" {Left, Right} ")]
+    [InlineData("{Single}")]
+    public void Known_parameter_types_and_enumerations_have_no_finding(string type)
+    {
+        var d = Valid();
+        d.Parameters = [new MParameter("Hand", type, "", false)];
+
+        Assert.Empty(Manifest.Validate(d).Diagnostics);
+    }
+
+    [Fact]
+    public void An_unknown_parameter_type_is_a_warning()
+    {
+        var d = Valid();
+        d.Parameters = [new MParameter("Hand", "Colour", "", false)];
+
+        var result = Manifest.Validate(d);
+
+        Assert.True(result.IsValid);
+        Assert.Contains("Colour", Single(result, "Parameters[0].Type", ManifestSeverity.Warning).Message);
+    }
+
+    [Theory]
+    [InlineData(" Hand", "white space")]
+    [InlineData("Hand ", "white space")]
+    [InlineData("", "needs a Name")]
+    public void A_malformed_parameter_name_is_an_error(string name, string reason)
+    {
+        var d = Valid();
+        d.Parameters = [new MParameter(name, "bool", "", false)];
+
+        Assert.Contains(reason, Single(Manifest.Validate(d), "Parameters[0].Name", ManifestSeverity.Error).Message);
+    }
+
+    [Fact]
+    public void Duplicate_parameter_names_are_errors_per_list()
+    {
+        var d = Valid();
+        d.Parameters = [new MParameter("Hand", "bool", "", false), new MParameter("hand", "bool", "", false), new MParameter("Hand", "int", "", false)];
+        d.SceneParameters = [new MParameter("Hand", "ID", "", false)];
+
+        var result = Manifest.Validate(d);
+
+        Assert.Contains("more than once", Assert.Single(result.Diagnostics).Message);
+        Assert.Equal("Parameters[2].Name", Assert.Single(result.Errors).Field);
     }
 
     [Fact]
