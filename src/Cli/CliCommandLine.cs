@@ -11,18 +11,19 @@ using MMIStandard;
 
 namespace MMICli;
 
-/// <summary>The <c>mmi</c> command line: <c>run</c>, <c>simulate</c>, <c>info</c> and <c>validate</c>.</summary>
+/// <summary>The <c>mmi</c> command line: <c>run</c>, <c>simulate</c>, <c>info</c>, <c>validate</c> and <c>pack</c>.</summary>
 internal static class CliCommandLine
 {
     private static readonly MIPAddress DefaultRegister = new("127.0.0.1", 9009);
 
     public static RootCommand Build()
     {
-        var root = new RootCommand("mmi: run task scenarios over MMI, simulate one MMU in-process, inspect and validate MMU packages.");
+        var root = new RootCommand("mmi: run task scenarios over MMI, simulate one MMU in-process, inspect, validate and pack MMU packages.");
         root.Subcommands.Add(RunCommandLine());
         root.Subcommands.Add(SimulateCommandLine());
         root.Subcommands.Add(InfoCommandLine());
         root.Subcommands.Add(ValidateCommandLine());
+        root.Subcommands.Add(PackCommandLine());
         return root;
     }
 
@@ -205,14 +206,39 @@ internal static class CliCommandLine
         return command;
     }
 
+    private static Option<bool> NoLoadOption() => new("--no-load")
+    {
+        Description = "Skip the load test (loading the MMU as the adapter does, then constructor, Initialize and one DoStep).",
+    };
+
+    private static Option<double> TimeoutOption()
+    {
+        var option = new Option<double>("--timeout")
+        {
+            Description = "Seconds the load test may take before it counts as hanging.",
+            HelpName = "s",
+            DefaultValueFactory = _ => ValidationOptions.DefaultTimeout.TotalSeconds,
+        };
+        option.Validators.Add(result =>
+        {
+            if (result.GetValueOrDefault<double>() is not (> 0 and <= 3600))
+            {
+                result.AddError("--timeout must be more than 0 and at most 3600 seconds.");
+            }
+        });
+        return option;
+    }
+
     private static Command ValidateCommandLine()
     {
         var path = new Argument<string>("PACKAGE|FILE") { Description = "A description.json file, or an MMU package (folder or .zip)." };
         var format = new Option<string>("--format") { Description = "Output format: text or json.", DefaultValueFactory = _ => "text" };
         format.AcceptOnlyFromAmong("text", "json");
-        var command = new Command("validate", "Check a manifest or package and list every error and warning with file, line and field; the exit code is the number of errors.")
+        var noLoad = NoLoadOption();
+        var timeout = TimeoutOption();
+        var command = new Command("validate", "Check a manifest or package (manifest, layout, media files, and a load test of the MMU) and list every error and warning with file, line and field; the exit code is the number of errors.")
         {
-            path, format,
+            path, format, noLoad, timeout,
         };
         command.SetAction(parse =>
         {
@@ -223,10 +249,31 @@ internal static class CliCommandLine
                 return 1;
             }
 
-            var problems = PackageValidation.Validate(target);
+            var problems = PackageValidation.Validate(target, new ValidationOptions(!parse.GetValue(noLoad), TimeSpan.FromSeconds(parse.GetValue(timeout))));
             Out(parse).Write(parse.GetValue(format) == "json" ? PackageValidation.RenderJson(problems, target) : PackageValidation.RenderText(problems, target));
             return problems.Count(p => p.Severity == ManifestSeverity.Error);
         });
+        return command;
+    }
+
+    private static Command PackCommandLine()
+    {
+        var folder = new Argument<string>("FOLDER") { Description = "The package folder: description.json at the top, or one root folder holding it; the zip keeps the layout." };
+        var output = new Option<string?>("--out") { Description = "The zip to write. [default: ./<Name>-<Version>.zip from the manifest]", HelpName = "FILE.zip" };
+        var force = new Option<bool>("--force") { Description = "Replace the zip if it exists." };
+        var noLoad = NoLoadOption();
+        var timeout = TimeoutOption();
+        var command = new Command("pack", "Validate a package folder like validate and, if it has no error, write it as a deterministic zip (same files, same bytes); the exit code is the number of errors.")
+        {
+            folder, output, force, noLoad, timeout,
+        };
+        command.SetAction(parse => PackCommand.Run(
+            parse.GetValue(folder)!,
+            parse.GetValue(output),
+            parse.GetValue(force),
+            new ValidationOptions(!parse.GetValue(noLoad), TimeSpan.FromSeconds(parse.GetValue(timeout))),
+            Out(parse),
+            Err(parse)));
         return command;
     }
 }

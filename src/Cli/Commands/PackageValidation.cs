@@ -30,10 +30,26 @@ internal sealed record ValidationProblem(ManifestSeverity Severity, string File,
     }
 }
 
-/// <summary><c>mmi validate</c>: every error and warning of a description.json or an MMU package.</summary>
+/// <summary>What <c>mmi validate</c> and <c>mmi pack</c> check beyond the manifest and the package structure.</summary>
+/// <param name="Load">Whether to run the <see cref="LoadTest"/> (<c>--no-load</c> turns it off).</param>
+/// <param name="Timeout">How long the load test may take (<c>--timeout</c>).</param>
+internal sealed record ValidationOptions(bool Load, TimeSpan Timeout)
+{
+    public static readonly TimeSpan DefaultTimeout = TimeSpan.FromSeconds(10);
+
+    public static ValidationOptions Default { get; } = new(true, DefaultTimeout);
+}
+
+/// <summary>
+/// <c>mmi validate</c>: every error and warning of a description.json or an MMU package, in one list: the manifest
+/// rules (<see cref="ManifestValidator"/>), the package rules (<see cref="MmuPackage.Open"/>), the media rules
+/// (<see cref="MediaChecks"/>) and, when those found no error, the <see cref="LoadTest"/>.
+/// </summary>
 internal static class PackageValidation
 {
-    public static IReadOnlyList<ValidationProblem> Validate(string path)
+    public static IReadOnlyList<ValidationProblem> Validate(string path) => Validate(path, ValidationOptions.Default);
+
+    public static IReadOnlyList<ValidationProblem> Validate(string path, ValidationOptions options)
     {
         if (File.Exists(path) && !path.EndsWith(".zip", StringComparison.OrdinalIgnoreCase))
         {
@@ -52,17 +68,35 @@ internal static class PackageValidation
             return problems;
         }
 
+        MmuPackage package;
         try
         {
-            MmuPackage.Open(path);
+            package = MmuPackage.Open(path);
         }
         catch (MmuPackageException e)
         {
             problems.Add(new ValidationProblem(ManifestSeverity.Error, path, null, null, null, e.Reason));
+            return problems;
         }
         catch (ManifestException e)
         {
             problems.Add(FromException(e));
+            return problems;
+        }
+
+        try
+        {
+            problems.AddRange(MediaChecks.Check(package));
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException or InvalidDataException)
+        {
+            problems.Add(new ValidationProblem(ManifestSeverity.Error, path, null, null, null, $"a media file cannot be read ({e.Message})."));
+        }
+
+        // Loading a package with known errors would only repeat them in other words.
+        if (options.Load && !problems.Any(p => p.Severity == ManifestSeverity.Error))
+        {
+            problems.AddRange(LoadTest.Run(path, options.Timeout));
         }
 
         return problems;
