@@ -24,6 +24,14 @@ internal sealed class TempFolder : IDisposable
         return target;
     }
 
+    /// <summary>Copies a fixture package the test build produced (artifacts/fixtures/mmus/NAME) into this folder.</summary>
+    public string CopyFixture(string fixture, string? name = null)
+    {
+        var target = Combine(name ?? fixture);
+        CopyFolder(System.IO.Path.Combine(RepositoryPaths.Root, "artifacts", "fixtures", "mmus", fixture), target);
+        return target;
+    }
+
     public static void CopyFolder(string source, string target)
     {
         Directory.CreateDirectory(target);

@@ -46,6 +46,7 @@ public sealed class SnapshotTests
     [InlineData("simulate", new[] { "simulate", "--help" })]
     [InlineData("info", new[] { "info", "--help" })]
     [InlineData("validate", new[] { "validate", "--help" })]
+    [InlineData("pack", new[] { "pack", "--help" })]
     public void Help(string name, string[] args)
     {
         var (exit, output) = Invoke(args);
@@ -99,7 +100,7 @@ public sealed class SnapshotTests
         var (exit, output) = Invoke(["validate", temp.Combine("description.json"), "--format", format]);
         Verify("validate-broken-" + format, Anonymise(output, temp));
         Assert.Equal(output.Split('\n').Count(l => l.Contains(format == "json" ? "\"severity\": \"error\"" : ": error ")), exit);
-        Assert.Equal(2, exit);
+        Assert.Equal(3, exit); // Name, Parameters[0].Name and the unknown Language Cobol
     }
 
     [Fact]
@@ -135,7 +136,7 @@ public sealed class SnapshotTests
         }
 
         var (exit, output) = Invoke(["validate", zip]);
-        Assert.Equal(2, exit);
+        Assert.Equal(3, exit);
         Assert.Contains($"{zip}!Broken/description.json:9: error Parameters[0].Name:", output);
     }
 
