@@ -30,9 +30,14 @@ internal static class LoadTest
 
     private const double Dt = 1.0 / 30;
 
-    public static IReadOnlyList<ValidationProblem> Run(string package, TimeSpan timeout)
+    public static IReadOnlyList<ValidationProblem> Run(string package, TimeSpan timeout) =>
+        Run(package, timeout, Path.Combine(Path.GetTempPath(), "mmi-validate", Guid.NewGuid().ToString("N")));
+
+    /// <param name="package">The package folder or zip.</param>
+    /// <param name="timeout">How long the test may take.</param>
+    /// <param name="work">A folder that does not exist yet, for the copies; removed afterwards.</param>
+    internal static IReadOnlyList<ValidationProblem> Run(string package, TimeSpan timeout, string work)
     {
-        var work = Path.Combine(Path.GetTempPath(), "mmi-validate", Guid.NewGuid().ToString("N"));
         var attempt = new Attempt(package, work);
         var thread = new Thread(attempt.Execute) { IsBackground = true, Name = "mmi load test" };
         thread.Start();

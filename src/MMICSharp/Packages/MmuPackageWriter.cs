@@ -54,7 +54,9 @@ public static class MmuPackageWriter
         }
 
         var prefix = folder + Path.DirectorySeparatorChar;
-        if (zip.StartsWith(prefix, StringComparison.Ordinal) || string.Equals(zip, folder, StringComparison.Ordinal))
+        // Windows and macOS file systems ignore case by default, so a differently spelt path may still be inside.
+        var comparison = OperatingSystem.IsWindows() || OperatingSystem.IsMacOS() ? StringComparison.OrdinalIgnoreCase : StringComparison.Ordinal;
+        if (zip.StartsWith(prefix, comparison) || string.Equals(zip, folder, comparison))
         {
             // The zip would be packed into itself, and every later pack would differ.
             throw new ArgumentException($"The zip '{zip}' lies inside the package folder '{folder}'; write it elsewhere.", nameof(zipPath));

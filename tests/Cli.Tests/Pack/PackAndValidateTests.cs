@@ -270,6 +270,41 @@ public sealed class PackAndValidateTests : IDisposable
     }
 
     [Fact]
+    public void The_load_test_removes_its_copies()
+    {
+        var work = temp.Combine("work");
+
+        var problems = LoadTest.Run(temp.CopyFixture("FailingLifecycle", "ThrowingInitialize"), TimeSpan.FromSeconds(10), work);
+
+        Assert.Contains("load test, Initialize:", Assert.Single(problems).Message);
+        Assert.False(Directory.Exists(work));
+    }
+
+    [Fact]
+    public void The_load_test_skips_an_MMU_for_another_adapter_with_a_warning()
+    {
+        var package = temp.CopyNodAndShake();
+        EditManifest(package, json => json["Language"] = "Python");
+
+        var (exit, output) = Invoke(["validate", package]);
+
+        Assert.Equal(0, exit);
+        Assert.Contains("warning load test skipped: Language 'Python' is not served by the C# adapter.", output);
+    }
+
+    [Theory]
+    [InlineData("0")]
+    [InlineData("-1")]
+    [InlineData("5000")]
+    public void A_timeout_out_of_range_is_refused(string timeout)
+    {
+        var (exit, output) = Invoke(["validate", temp.CopyNodAndShake(), "--timeout", timeout]);
+
+        Assert.NotEqual(0, exit);
+        Assert.Contains("--timeout must be more than 0", output);
+    }
+
+    [Fact]
     public void Validate_with_no_load_skips_the_load_test()
     {
         var package = temp.CopyFixture("FailingLifecycle");
