@@ -349,4 +349,17 @@ public sealed class PackAndValidateTests : IDisposable
         Assert.Equal(0, exit);
         Assert.Contains("valid (0 errors, 0 warnings)", output);
     }
+
+    [Fact]
+    public void Pack_of_a_built_package_folder_gives_the_bytes_of_the_zip_the_build_wrote()
+    {
+        // The build (MMI.Build.targets) and `mmi pack` share one writer, so a vendor can rebuild a shipped zip and compare.
+        var built = Path.Combine(MMI.Tests.RepositoryPaths.Root, "artifacts", "mmu-zips", "NodAndShake.zip");
+        var packed = temp.Combine("NodAndShake-1.0.zip");
+
+        var (exit, output) = Invoke(["pack", Path.Combine(MMI.Tests.RepositoryPaths.Root, "artifacts", "mmus", "NodAndShake"), "--out", packed]);
+
+        Assert.True(exit == 0, output);
+        Assert.Equal(File.ReadAllBytes(built), File.ReadAllBytes(packed));
+    }
 }
