@@ -35,7 +35,14 @@ public sealed class RegistrationTests
 
         await using var restarted = FakeRegister.Start(port);
         Assert.True(await restarted.WaitForAsync(r => r.Adapters.ContainsKey(adapter.Host.Description.ID)), "did not register again after the restart");
-        Assert.True(adapter.Host.Registrations >= 2);
+        // The register records the call before the adapter has its answer and counts it, so wait for the count too.
+        var deadline = DateTime.UtcNow.AddSeconds(10);
+        while (adapter.Host.Registrations < 2 && DateTime.UtcNow < deadline)
+        {
+            await Task.Delay(20);
+        }
+
+        Assert.True(adapter.Host.Registrations >= 2, $"registrations: {adapter.Host.Registrations}");
     }
 
     [Fact]
