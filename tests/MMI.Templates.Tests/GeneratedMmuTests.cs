@@ -1,0 +1,82 @@
+using System.IO.Compression;
+using System.Text.Json;
+using MMI.Templates.Tests.Support;
+using MMICSharp.Packages;
+
+namespace MMI.Templates.Tests;
+
+/// <summary>The MMU the template creates: it builds, its tests pass and the build lays out a valid MMU package, with no edit.</summary>
+[Collection(AuthoringKitCollection.Name)]
+public sealed class GeneratedMmuTests(AuthoringKit kit)
+{
+    [Fact]
+    public void The_projects_reference_the_packages_of_our_version()
+    {
+        var project = File.ReadAllText(Path.Combine(kit.ProjectDirectory, $"{AuthoringKit.MmuName}.csproj"));
+        Assert.Contains($"<PackageReference Include=\"MMICSharp\" Version=\"{kit.Version}\" />", project);
+        Assert.Contains($"<PackageReference Include=\"MMI.Build\" Version=\"{kit.Version}\" PrivateAssets=\"all\" />", project);
+        Assert.False(File.Exists(Path.Combine(kit.ProjectDirectory, "description.json")), "the template must not ship a description.json");
+
+        // Restored from the local feed into the kit's own packages folder, never from the user's.
+        Assert.True(Directory.Exists(Path.Combine(kit.Packages, "mmicsharp", kit.Version)), kit.Log);
+        Assert.True(Directory.Exists(Path.Combine(kit.Packages, "mmi.build", kit.Version)), kit.Log);
+    }
+
+    [Fact]
+    public void The_build_lays_out_the_package_folder_with_the_generated_description_and_no_contract_assembly()
+    {
+        Assert.True(File.Exists(Path.Combine(kit.PackageFolder, "description.json")), $"no {kit.PackageFolder}/description.json\n{kit.Build}");
+        Assert.True(File.Exists(Path.Combine(kit.PackageFolder, $"{AuthoringKit.MmuName}.dll")), kit.Build.ToString());
+        AssertDescription(File.ReadAllText(Path.Combine(kit.PackageFolder, "description.json")));
+        var files = Directory.EnumerateFiles(kit.PackageFolder, "*", SearchOption.AllDirectories).Select(Path.GetFileName).ToList();
+        Assert.DoesNotContain(files, f => ContractAssemblies.IsContractAssembly(f!));
+    }
+
+    [Fact]
+    public void The_build_makes_the_zip_with_the_same_content()
+    {
+        Assert.True(File.Exists(kit.PackageZip), $"no {kit.PackageZip}\n{kit.Build}");
+        using var zip = ZipFile.OpenRead(kit.PackageZip);
+        var entries = zip.Entries.Where(e => e.Name.Length > 0).ToList();
+        var manifest = entries.Single(e => e.Name == "description.json");
+        using (var reader = new StreamReader(manifest.Open()))
+        {
+            AssertDescription(reader.ReadToEnd());
+        }
+
+        Assert.Contains(entries, e => e.Name == $"{AuthoringKit.MmuName}.dll");
+        Assert.DoesNotContain(entries, e => ContractAssemblies.IsContractAssembly(e.Name));
+    }
+
+    [Fact]
+    public void The_generated_tests_pass()
+    {
+        var result = DotNet.Succeed(kit.SolutionDirectory, TimeSpan.FromMinutes(5), "test", $"{AuthoringKit.MmuName}.sln", "--disable-build-servers");
+        kit.Step(result);
+        Assert.Contains("Passed!", result.Output);
+    }
+
+    [Fact]
+    public async Task Mmi_validate_accepts_the_package_folder_and_the_zip()
+    {
+        foreach (var package in new[] { kit.PackageFolder, kit.PackageZip })
+        {
+            var (exit, output) = await MmiCli.InvokeAsync("validate", package);
+            Assert.True(exit == 0, output);
+            Assert.Contains("valid (0 errors, 0 warnings)", output);
+        }
+    }
+
+    private static void AssertDescription(string json)
+    {
+        using var description = JsonDocument.Parse(json);
+        var root = description.RootElement;
+        Assert.Equal(AuthoringKit.MmuId, root.GetProperty("ID").GetString());
+        Assert.Equal(AuthoringKit.MmuName, root.GetProperty("Name").GetString());
+        Assert.Equal(AuthoringKit.MotionType, root.GetProperty("MotionType").GetString());
+        Assert.Equal(AuthoringKit.Author, root.GetProperty("Author").GetString());
+        Assert.Equal($"{AuthoringKit.MmuName}.dll", root.GetProperty("AssemblyName").GetString());
+        Assert.Equal(["abort", "end", "start"], root.GetProperty("Events").EnumerateArray().Select(e => e.GetString()).Order());
+        Assert.Contains("Angle", root.GetProperty("Parameters").EnumerateArray().Select(p => p.GetProperty("Name").GetString()));
+    }
+}
