@@ -16,10 +16,25 @@ namespace MMI.Templates.Tests;
 public sealed class WalkThroughTests(AuthoringKit kit)
 {
     [Fact]
-    public async Task An_adapter_loads_the_package_and_the_neck_turns_until_end()
+    public async Task Mmi_pack_makes_the_zip_the_build_made()
     {
         var (exit, output) = await MmiCli.InvokeAsync("validate", kit.PackageFolder);
         Assert.True(exit == 0, output);
+
+        // $M pack MyReach/MyReach/bin/Debug/mmus/MyReach --out MyReach-1.0.zip, from the working folder.
+        var packed = Path.Combine(kit.Work, $"{AuthoringKit.MmuName}-{AuthoringKit.MmuVersion}.zip");
+        (exit, output) = await MmiCli.InvokeAsync("pack", kit.PackageFolder, "--out", packed);
+        Assert.True(exit == 0, output);
+
+        // One writer for the build and for mmi pack: a vendor can rebuild a shipped zip and compare the bytes.
+        Assert.Equal(File.ReadAllBytes(kit.PackageZip), File.ReadAllBytes(packed));
+        (exit, output) = await MmiCli.InvokeAsync("validate", packed);
+        Assert.True(exit == 0, output);
+    }
+
+    [Fact]
+    public async Task An_adapter_loads_the_package_and_the_neck_turns_until_end()
+    {
 
         await using var host = AdapterHost.Start(new AdapterOptions
         {
