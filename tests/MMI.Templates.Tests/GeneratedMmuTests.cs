@@ -2,12 +2,13 @@ using System.IO.Compression;
 using System.Text.Json;
 using MMI.Templates.Tests.Support;
 using MMICSharp.Packages;
+using Xunit.Abstractions;
 
 namespace MMI.Templates.Tests;
 
 /// <summary>The MMU the template creates: it builds, its tests pass and the build lays out a valid MMU package, with no edit.</summary>
 [Collection(AuthoringKitCollection.Name)]
-public sealed class GeneratedMmuTests(AuthoringKit kit)
+public sealed class GeneratedMmuTests(AuthoringKit kit, ITestOutputHelper output)
 {
     [Fact]
     public void The_projects_reference_the_packages_of_our_version()
@@ -53,6 +54,8 @@ public sealed class GeneratedMmuTests(AuthoringKit kit)
     {
         var result = DotNet.Succeed(kit.SolutionDirectory, TimeSpan.FromMinutes(5), "test", $"{AuthoringKit.MmuName}.sln", "--disable-build-servers");
         kit.Step(result);
+        // The kit's steps with their times: what to look at when the class gets slow.
+        output.WriteLine(kit.Log);
         Assert.Contains("Passed!", result.Output);
     }
 

@@ -117,8 +117,9 @@ public sealed class MyMmuMMU : MMUBase
             return Failure(error!);
         }
 
-        // Vendor logic: plan the motion from the instruction and the current posture. Keep the plan in instance
-        // fields (the adapter runs one instance per avatar) and do the per-frame work in DoStep.
+        // Vendor logic: plan the motion from the instruction and the current posture. Scene objects the instruction
+        // names are in SceneAccess (GetSceneObjectByName, GetSceneObjectByID). Keep the plan in instance fields (the
+        // adapter runs one instance per avatar) and do the per-frame work in DoStep.
         var start = ReadNeck(simulationState.Current);
         var target = MQuaternionExtensions.AngleAxis(angle, VerticalAxis);
         _run = new Run(instruction.ID ?? string.Empty, instruction.Name ?? string.Empty, start, target, velocity);
