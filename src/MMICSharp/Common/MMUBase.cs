@@ -89,7 +89,8 @@ public class MMUBase : IMotionModelUnitDev
 
     /// <summary>
     /// Computes one frame. The default leaves the posture as it came in: the result carries
-    /// <c>simulationState.Current</c> and the constraints, scene manipulations and events accumulated so far.
+    /// <c>simulationState.Current</c> and copies of the constraints, scene manipulations and events accumulated so far
+    /// (copies, so what a subclass adds to the result never changes the caller's state).
     /// </summary>
     /// <param name="time">The time step to advance, in seconds (the interval since the last call, not an absolute time).</param>
     /// <param name="simulationState">Initial posture of the frame, current posture after higher-priority MMUs, and what they produced.</param>
@@ -98,9 +99,9 @@ public class MMUBase : IMotionModelUnitDev
         return new MSimulationResult
         {
             Posture = simulationState?.Current ?? new MAvatarPostureValues(AvatarDescription?.AvatarID ?? string.Empty, new List<double>()),
-            Constraints = simulationState?.Constraints ?? new List<MConstraint>(),
-            SceneManipulations = simulationState?.SceneManipulations ?? new List<MSceneManipulation>(),
-            Events = simulationState?.Events ?? new List<MSimulationEvent>(),
+            Constraints = new List<MConstraint>(simulationState?.Constraints ?? []),
+            SceneManipulations = new List<MSceneManipulation>(simulationState?.SceneManipulations ?? []),
+            Events = new List<MSimulationEvent>(simulationState?.Events ?? []),
         };
     }
 

@@ -25,8 +25,18 @@ public class MMUBaseTests
         var result = mmu.DoStep(1 / 30.0, state);
 
         Assert.Same(state.Current, result.Posture);
-        Assert.Same(state.Events, result.Events);
-        Assert.Same(state.Constraints, result.Constraints);
+        Assert.Equal(state.Events, result.Events);
+        Assert.Equal(state.Constraints, result.Constraints);
+        Assert.Equal(state.SceneManipulations, result.SceneManipulations);
+
+        // What a subclass adds to the result stays out of the caller's state, so stepping one state twice is clean.
+        result.Events!.Add(new MSimulationEvent("x", "start", "i"));
+        result.Constraints!.Add(new MConstraint("c"));
+        result.SceneManipulations!.Add(new MSceneManipulation());
+        Assert.Equal(state.Events!.Count + 1, result.Events.Count);
+        Assert.DoesNotContain(state.Events!, e => e.Name == "x");
+        Assert.DoesNotContain(state.Constraints!, c => c.ID == "c");
+        Assert.Empty(state.SceneManipulations!);
     }
 
     [Fact]
