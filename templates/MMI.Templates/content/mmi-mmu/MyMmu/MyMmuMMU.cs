@@ -134,10 +134,10 @@ public sealed class MyMmuMMU : MMUBase
     [MSimulationEvent("abort", mmiConstants.MSimulationEvent_Abort)]
     public override MSimulationResult DoStep(double time, MSimulationState simulationState)
     {
-        // The base result passes the incoming posture, constraints, scene manipulations and events through. Its
-        // event list is the caller's own; a copy keeps this step's events out of the caller's state.
+        // The base result passes the incoming posture and copies of the constraints, scene manipulations and events
+        // through; add this step's events to it.
         var result = base.DoStep(time, simulationState);
-        result.Events = [.. result.Events ?? []];
+        result.Events ??= [];
         var run = _run;
         if (run == null)
         {
