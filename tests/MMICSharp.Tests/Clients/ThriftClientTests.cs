@@ -13,6 +13,9 @@ public class ThriftClientTests
 {
     // For the tests of the timeouts themselves; the others keep generous limits so a busy machine cannot fail them.
     private static readonly ThriftClientOptions Short = new() { ConnectTimeout = TimeSpan.FromMilliseconds(300), CallTimeout = TimeSpan.FromMilliseconds(500) };
+    // Long enough that a loaded CI machine (the whole suite runs test assemblies in parallel on 2 cores) answers the
+    // healthy calls in time, short enough that the hanging one is cut off quickly.
+    private static readonly ThriftClientOptions HangCutOff = new() { ConnectTimeout = TimeSpan.FromSeconds(10), CallTimeout = TimeSpan.FromSeconds(2) };
     private static readonly ThriftClientOptions Patient = new() { ConnectTimeout = TimeSpan.FromSeconds(10), CallTimeout = TimeSpan.FromSeconds(10) };
 
     private static LoopbackThriftServer Serve(FakeAdapter adapter, int port = 0) => LoopbackThriftServer.Start(new MMIAdapter.AsyncProcessor(adapter), port);
@@ -81,13 +84,13 @@ public class ThriftClientTests
     {
         var adapter = new FakeAdapter();
         await using var server = Serve(adapter);
-        await using var client = new MMIAdapterClient(server.Address, Short);
+        await using var client = new MMIAdapterClient(server.Address, HangCutOff);
         await client.GetStatus();
 
         var watch = Stopwatch.StartNew();
         var error = await Assert.ThrowsAsync<MmiTimeoutException>(() => client.DoStep(0.01, State(), "mmu", "scene:avatar"));
 
-        Assert.InRange(watch.Elapsed, TimeSpan.FromMilliseconds(450), TimeSpan.FromSeconds(3));
+        Assert.InRange(watch.Elapsed, TimeSpan.FromMilliseconds(1900), TimeSpan.FromSeconds(8));
         Assert.False(error.WhileConnecting);
         Assert.Equal("DoStep", error.Method);
         Assert.Contains("CallTimeout", error.Message, StringComparison.Ordinal);
