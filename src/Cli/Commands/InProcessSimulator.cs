@@ -43,7 +43,9 @@ internal static class InProcessSimulator
         var work = Path.Combine(Path.GetTempPath(), "mmi-simulate", Guid.NewGuid().ToString("N"));
         try
         {
-            using var catalog = new MmuCatalog([RootFor(options.Package, work)], Path.Combine(work, "loaded"), logger);
+            var root = InProcessMmu.CatalogRoot(options.Package, work)
+                ?? throw new SimulationSetupException($"{options.Package} is neither an MMU package (folder or .zip) nor a folder of packages.");
+            using var catalog = new MmuCatalog([root], Path.Combine(work, "loaded"), logger);
             catalog.Rescan();
             var mmu = Select(catalog, options);
             try
@@ -60,25 +62,6 @@ internal static class InProcessSimulator
         {
             LoadedMmu.TryDelete(work);
         }
-    }
-
-    /// <summary>Builds the MMU root the catalog scans: a folder is used as it is; a zip is put alone into a temporary root.</summary>
-    private static string RootFor(string package, string work)
-    {
-        if (Directory.Exists(package))
-        {
-            return package;
-        }
-
-        if (File.Exists(package) && package.EndsWith(".zip", StringComparison.OrdinalIgnoreCase))
-        {
-            var root = Path.Combine(work, "root");
-            Directory.CreateDirectory(root);
-            File.Copy(package, Path.Combine(root, Path.GetFileName(package)));
-            return root;
-        }
-
-        throw new SimulationSetupException($"{package} is neither an MMU package (folder or .zip) nor a folder of packages.");
     }
 
     private static LoadedMmu Select(MmuCatalog catalog, SimulateOptions options)
@@ -106,10 +89,8 @@ internal static class InProcessSimulator
 
         // The co-simulator's side: the avatar's zero posture from its own skeleton; recorded first so that even a
         // failed Initialize leaves a recording the exporters can write.
-        var own = new IntermediateSkeleton();
-        own.InitializeAnthropometry(avatar);
-        var posture = own.GetCurrentPostureValues(AvatarId);
-        recording.Frames.Add(Copy(posture));
+        var posture = InProcessMmu.ZeroPosture(avatar);
+        recording.Frames.Add(InProcessMmu.Copy(posture));
         IMotionModelUnitDev unit;
         try
         {
@@ -122,17 +103,7 @@ internal static class InProcessSimulator
 
         try
         {
-            // As AdapterService.CreateInstance: the adapter's setup before Initialize.
-            unit.ID = description.ID;
-            unit.Name = description.Name;
-            unit.SceneAccess = new MMIScene();
-            unit.SkeletonAccess = new IntermediateSkeleton();
-            unit.ServiceAccess = ServiceAccessUnavailable.Instance;
-
-            // As AdapterService.Initialize: a skeleton built from the avatar replaces the blank one.
-            var skeleton = new IntermediateSkeleton();
-            skeleton.InitializeAnthropometry(avatar);
-            unit.SkeletonAccess = skeleton;
+            InProcessMmu.SetUpAsTheAdapterDoes(unit, description, avatar);
             var initialize = (options.InitializeProperties ?? new Dictionary<string, string>()).ToDictionary(p => p.Key, p => p.Value, StringComparer.Ordinal);
             if (Refused(unit.Initialize(avatar, initialize), "Initialize") is { } initError)
             {
@@ -143,7 +114,7 @@ internal static class InProcessSimulator
             {
                 Properties = options.Properties.ToDictionary(p => p.Key, p => p.Value, StringComparer.Ordinal),
             };
-            if (Refused(unit.AssignInstruction(instruction, State(posture)), "AssignInstruction") is { } assignError)
+            if (Refused(unit.AssignInstruction(instruction, InProcessMmu.State(posture)), "AssignInstruction") is { } assignError)
             {
                 return new SimulationOutcome(recording, description, false, assignError);
             }
@@ -155,7 +126,7 @@ internal static class InProcessSimulator
                 MSimulationResult result;
                 try
                 {
-                    result = unit.DoStep(options.Dt, State(posture));
+                    result = unit.DoStep(options.Dt, InProcessMmu.State(posture));
                 }
                 catch (Exception e) when (e is not OutOfMemoryException)
                 {
@@ -168,7 +139,7 @@ internal static class InProcessSimulator
                 }
 
                 // Copied because over Thrift the co-simulator gets its own objects; an MMU that reuses its result object must not change the recording.
-                posture = Copy(result.Posture);
+                posture = InProcessMmu.Copy(result.Posture);
                 recording.Frames.Add(posture);
                 var ended = false;
                 foreach (var simulationEvent in result.Events ?? [])
@@ -207,18 +178,4 @@ internal static class InProcessSimulator
 
     private static string? Refused(MBoolResponse? response, string call) =>
         response is { Successful: true } ? null : $"{call} failed: {string.Join(" ", response?.LogData ?? [])}";
-
-    /// <summary>As the co-simulator sends it over Thrift: a fresh copy of the posture as both initial and current.</summary>
-    private static MSimulationState State(MAvatarPostureValues posture) => new(Copy(posture), Copy(posture));
-
-    private static MAvatarPostureValues Copy(MAvatarPostureValues posture)
-    {
-        var copy = new MAvatarPostureValues(posture.AvatarID, [.. posture.PostureData ?? []]);
-        if (posture.__isset.PartialJointList && posture.PartialJointList != null)
-        {
-            copy.PartialJointList = [.. posture.PartialJointList];
-        }
-
-        return copy;
-    }
 }

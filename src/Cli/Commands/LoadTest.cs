@@ -67,7 +67,8 @@ internal static class LoadTest
         {
             try
             {
-                using var catalog = new MmuCatalog([RootFor(package, work)], Path.Combine(work, "loaded"), NullLogger.Instance);
+                var root = InProcessMmu.CatalogRoot(package, work) ?? throw new FileNotFoundException($"{package} is neither a package folder nor a .zip.");
+                using var catalog = new MmuCatalog([root], Path.Combine(work, "loaded"), NullLogger.Instance);
                 catalog.Rescan();
                 foreach (var problem in catalog.Problems)
                 {
@@ -129,16 +130,9 @@ internal static class LoadTest
 
             try
             {
-                // As the adapter: its setup before Initialize, then a skeleton built from the avatar.
                 _step = "Initialize";
                 var avatar = DefaultAvatar.Create(AvatarId);
-                unit.ID = description.ID;
-                unit.Name = description.Name;
-                unit.SceneAccess = new MMIScene();
-                unit.ServiceAccess = ServiceAccessUnavailable.Instance;
-                var skeleton = new IntermediateSkeleton();
-                skeleton.InitializeAnthropometry(avatar);
-                unit.SkeletonAccess = skeleton;
+                InProcessMmu.SetUpAsTheAdapterDoes(unit, description, avatar);
                 var response = unit.Initialize(avatar, new Dictionary<string, string>(StringComparer.Ordinal));
                 if (response is not { Successful: true })
                 {
@@ -147,10 +141,7 @@ internal static class LoadTest
                 }
 
                 _step = "DoStep";
-                var own = new IntermediateSkeleton();
-                own.InitializeAnthropometry(avatar);
-                var posture = own.GetCurrentPostureValues(AvatarId);
-                var result = unit.DoStep(Dt, new MSimulationState(posture, Copy(posture)));
+                var result = unit.DoStep(Dt, InProcessMmu.State(InProcessMmu.ZeroPosture(avatar)));
                 if (result is null)
                 {
                     Problems.Add(Error(package, _step, "returned null."));
@@ -177,23 +168,6 @@ internal static class LoadTest
 
                 mmu.Release();
             }
-        }
-
-        private static MAvatarPostureValues Copy(MAvatarPostureValues posture) => new(posture.AvatarID, [.. posture.PostureData ?? []]);
-
-        /// <summary>A folder is the catalog's root as it is; a zip is put alone into a temporary root.</summary>
-        private static string RootFor(string package, string work)
-        {
-            if (Directory.Exists(package))
-            {
-                return package;
-            }
-
-            var root = Path.Combine(work, "root");
-            Directory.CreateDirectory(root);
-            // The catalog looks for *.zip, which is case-sensitive on Linux.
-            File.Copy(package, Path.Combine(root, Path.ChangeExtension(Path.GetFileName(package), ".zip")));
-            return root;
         }
     }
 }
