@@ -1,11 +1,10 @@
 using System.CommandLine;
-using MMICSharp.Manifests;
 
 namespace MMIBuild;
 
 /// <summary>
 /// The build tool behind MMI.Build.targets: <c>package</c> lays out an MMU package from a build (description.json
-/// from the attributes or a checked hand-written one, the files, the zip); <c>describe</c> only writes description.json.
+/// from the attributes or a checked hand-written one, the files, the zip).
 /// Exit code 0 on success, 1 when an error was reported.
 /// </summary>
 internal static class Program
@@ -13,30 +12,8 @@ internal static class Program
     public static int Main(string[] args)
     {
         var root = new RootCommand("MMI.Build: turns a built MMU project into an MMU package (run by MMI.Build.targets).");
-        root.Subcommands.Add(DescribeCommand());
         root.Subcommands.Add(PackageCommand());
         return root.Parse(args).Invoke();
-    }
-
-    private static Command DescribeCommand()
-    {
-        var assembly = new Argument<string>("assembly") { Description = "The built MMU dll." };
-        var output = new Option<string>("--out") { Description = "The description.json to write.", Required = true };
-        var className = new Option<string?>("--class") { Description = "Full name of the MMU class, when the assembly holds several." };
-        var command = new Command("describe", "Write description.json from the MMU class's [MMUDescription], [MParameter] and [MSimulationEvent] attributes.") { assembly, output, className };
-        command.SetAction(parse =>
-        {
-            var diagnostics = new BuildDiagnostics(Console.Out);
-            var path = parse.GetValue(assembly)!;
-            var description = MmuDescriber.Describe(path, parse.GetValue(className), diagnostics);
-            if (description is null || !MmuDescriber.Check(description, path, null, diagnostics))
-            {
-                return 1;
-            }
-
-            return Write(parse.GetValue(output)!, Manifest.Write(description), diagnostics);
-        });
-        return command;
     }
 
     private static Command PackageCommand()
@@ -60,20 +37,5 @@ internal static class Program
             return MmuPackageBuilder.Build(request, new BuildDiagnostics(Console.Out)) ? 0 : 1;
         });
         return command;
-    }
-
-    private static int Write(string path, string text, BuildDiagnostics diagnostics)
-    {
-        try
-        {
-            Directory.CreateDirectory(Path.GetDirectoryName(Path.GetFullPath(path))!);
-            File.WriteAllText(path, text);
-            return 0;
-        }
-        catch (Exception e) when (e is IOException or UnauthorizedAccessException)
-        {
-            diagnostics.Error(path, BuildDiagnostics.UsageError, $"cannot write the file: {e.Message}");
-            return 1;
-        }
     }
 }
