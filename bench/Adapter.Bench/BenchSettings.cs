@@ -18,7 +18,12 @@ internal sealed record BenchSettings(
 {
     public string RepositoryRoot { get; } = FindRoot();
 
-    public string MmuRoot => Mmus?.FullName ?? Path.Combine(RepositoryRoot, "artifacts", "fixtures", "mmus");
+    public string MmuRoot => Mmus?.FullName ?? Path.Combine(RepositoryRoot, "artifacts", Configuration, "fixtures", "mmus");
+
+    /// <summary>The configuration this program was built in; the fixture packages of the same build are used.</summary>
+    public static string Configuration { get; } =
+        typeof(BenchSettings).Assembly.GetCustomAttributes(typeof(System.Reflection.AssemblyConfigurationAttribute), false)
+            .OfType<System.Reflection.AssemblyConfigurationAttribute>().FirstOrDefault()?.Configuration ?? "Release";
 
     public string OutputPath(string defaultName) => Output?.FullName ?? Path.Combine(RepositoryRoot, "artifacts", "bench", defaultName);
 

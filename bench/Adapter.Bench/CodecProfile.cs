@@ -1,6 +1,6 @@
 using System.Diagnostics;
 using System.Reflection;
-using MMIAdapterCSharp.Hosting;
+using MMIHosting.Adapter;
 using MMIStandard;
 using Thrift;
 using Thrift.Protocol;

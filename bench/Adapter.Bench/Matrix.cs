@@ -1,7 +1,8 @@
 using System.Globalization;
 using System.Text;
-using MMIAdapterCSharp.Hosting;
+using MMIHosting.Adapter;
 using MMICSharp.Common.Communication;
+using MMIHosting.Server;
 using MMIStandard;
 using Thrift.Transport.Client;
 

@@ -13,9 +13,9 @@ var repeat = new Option<int>("--repeat") { Description = "Run the whole table th
 var soak = new Option<int>("--soak") { Description = "Instead of the table: run the adapter as its own process for this many seconds and sample its memory every second (0 = no soak).", DefaultValueFactory = _ => 0 };
 var soakClients = new Option<int>("--soak-clients") { Description = "Concurrent clients during the soak.", DefaultValueFactory = _ => 16 };
 var output = new Option<FileInfo?>("--out") { Description = "Markdown report; defaults to artifacts/bench/adapter.md (soak: artifacts/bench/soak.md) in the repository." };
-var mmus = new Option<DirectoryInfo?>("--mmus") { Description = "MMU root holding the Scripted fixture; defaults to artifacts/fixtures/mmus in the repository." };
+var mmus = new Option<DirectoryInfo?>("--mmus") { Description = "MMU root holding the Scripted fixture; defaults to artifacts/<configuration>/fixtures/mmus in the repository." };
 var profile = new Option<bool>("--codec-profile") { Description = "Instead of the table: time the Thrift encode/decode steps of one DoStep on memory buffers (no sockets)." };
-var adapterDll = new Option<FileInfo?>("--adapter-dll") { Description = "MMIAdapterCSharp.dll to run for the soak; defaults to the one built beside this program." };
+var adapterDll = new Option<FileInfo?>("--adapter-dll") { Description = "MMIAdapterCSharp.dll to run for the soak; defaults to src/Adapter.CSharp's build output." };
 
 var root = new RootCommand("DoStep round trips over loopback: raw TCP echo, bare Thrift echo and the C# adapter at 1/4/16/64 clients; or a memory soak of the adapter process.");
 foreach (var option in new Option[] { duration, warmup, clients, targets, repeat, soak, soakClients, output, mmus, adapterDll, profile })

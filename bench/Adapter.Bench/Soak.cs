@@ -3,7 +3,7 @@ using System.Globalization;
 using System.Net;
 using System.Net.Sockets;
 using System.Text;
-using MMIAdapterCSharp.Hosting;
+using MMIHosting.Adapter;
 
 namespace AdapterBench;
 
@@ -155,8 +155,8 @@ internal static class Soak
     /// <summary>The adapter dll next to this program runs only with its own runtimeconfig; else the adapter's build output.</summary>
     private static string? FindAdapterDll(string repositoryRoot)
     {
-        var candidates = new List<string> { typeof(AdapterHost).Assembly.Location };
-        foreach (var configuration in new[] { "Release", "Debug" })
+        var candidates = new List<string>();
+        foreach (var configuration in new[] { BenchSettings.Configuration, "Release", "Debug" })
         {
             candidates.Add(Path.Combine(repositoryRoot, "src", "Adapter.CSharp", "bin", configuration, "net10.0", "MMIAdapterCSharp.dll"));
         }

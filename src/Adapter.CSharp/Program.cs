@@ -1,3 +1,1 @@
-using MMIAdapterCSharp.Hosting;
-
-return await AdapterCommandLine.RunAsync(args).ConfigureAwait(false);
+return await MMIHosting.Adapter.AdapterCommandLine.RunAsync(args).ConfigureAwait(false);

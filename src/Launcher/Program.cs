@@ -1,3 +1,1 @@
-using MMILauncher.Hosting;
-
-return await LauncherCommandLine.RunAsync(args).ConfigureAwait(false);
+return await MMILauncher.Hosting.LauncherCommandLine.RunAsync(args).ConfigureAwait(false);

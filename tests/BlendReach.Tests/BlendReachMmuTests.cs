@@ -4,7 +4,7 @@ using MMICSharp.Common;
 using MMICSharp.Common.Attributes;
 using MMICSharp.Common.Numerics;
 using MMICSharp.Manifests;
-using MMICSharp.Packages;
+using MMIPackaging;
 using MMIStandard;
 using MMUs.BlendReach;
 using MMUs.BlendReach.Kinematics;
@@ -183,7 +183,7 @@ public class BlendReachMmuTests
     [Fact]
     public void The_built_description_json_is_what_the_attributes_generate()
     {
-        var path = Path.Combine(RepositoryPaths.Root, "artifacts", "mmus", "BlendReach", "description.json");
+        var path = Path.Combine(RepositoryPaths.Artifacts, "mmus", "BlendReach", "description.json");
         var expected = Manifest.Write(MMUDescriptionGenerator.FromType(typeof(BlendReachMMU), "BlendReach.dll"));
         Assert.Equal(expected, File.ReadAllText(path));
         Assert.Equal("mmi.net:BlendReach/1.0", Manifest.ReadMmuDescription(path).ID);
@@ -192,7 +192,7 @@ public class BlendReachMmuTests
     [Fact]
     public void The_package_opens_without_errors()
     {
-        var package = MmuPackage.Open(Path.Combine(RepositoryPaths.Root, "artifacts", "mmus", "BlendReach"));
+        var package = MmuPackage.Open(Path.Combine(RepositoryPaths.Artifacts, "mmus", "BlendReach"));
         Assert.Empty(package.Validation.Errors);
         Assert.Equal("BlendReach.dll", package.AssemblyFile.RelativePath.ToString());
         var files = package.Files.Select(f => f.RelativePath.ToString().Replace('\\', '/')).ToList();

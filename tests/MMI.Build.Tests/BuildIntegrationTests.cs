@@ -2,7 +2,7 @@ using System.Diagnostics;
 using System.IO.Compression;
 using MMI.Tests;
 using MMICSharp.Manifests;
-using MMICSharp.Packages;
+using MMIPackaging;
 
 namespace MMI.Build.Tests;
 
@@ -140,7 +140,7 @@ public sealed class BuildIntegrationTests : IDisposable
         Directory.CreateDirectory(project);
         var contract = AppContext.BaseDirectory;
         var targets = Path.Combine(RepositoryPaths.Root, "src", "MMI.Build", "build", "MMI.Build.targets");
-        var tool = Path.Combine(contract, "MMI.Build.dll");
+        var tool = RepositoryPaths.BuiltExecutable("src/MMI.Build", "MMI.Build");
         File.WriteAllText(Path.Combine(project, name + ".csproj"), $"""
             <Project Sdk="Microsoft.NET.Sdk">
               <PropertyGroup>

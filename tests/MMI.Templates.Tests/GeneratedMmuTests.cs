@@ -1,7 +1,7 @@
 using System.IO.Compression;
 using System.Text.Json;
 using MMI.Templates.Tests.Support;
-using MMICSharp.Packages;
+using MMIPackaging;
 using Xunit.Abstractions;
 
 namespace MMI.Templates.Tests;

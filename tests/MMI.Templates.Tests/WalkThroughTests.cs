@@ -1,7 +1,7 @@
 using System.Text.Json;
 using MMI.Templates.Tests.Support;
 using MMI.Tests;
-using MMIAdapterCSharp.Hosting;
+using MMIHosting.Adapter;
 using MMICSharp.Clients;
 using MMICSharp.Common;
 using MMIStandard;

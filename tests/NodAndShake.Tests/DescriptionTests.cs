@@ -1,7 +1,8 @@
+using MMIPackaging.Manifests;
 using MMI.Tests;
 using MMICSharp.Common.Attributes;
 using MMICSharp.Manifests;
-using MMICSharp.Packages;
+using MMIPackaging;
 using MMIStandard;
 using MMUs.NodAndShake;
 
@@ -9,7 +10,7 @@ namespace NodAndShake.Tests;
 
 public class DescriptionTests
 {
-    private static string PackageFolder => Path.Combine(RepositoryPaths.Root, "artifacts", "mmus", "NodAndShake");
+    private static string PackageFolder => Path.Combine(RepositoryPaths.Artifacts, "mmus", "NodAndShake");
 
     private static string SourceDescription => Path.Combine(PackageFolder, Manifest.FileName);
 
@@ -26,7 +27,7 @@ public class DescriptionTests
     public void The_description_is_valid_and_says_what_the_MMU_is()
     {
         var description = Manifest.ReadMmuDescription(SourceDescription);
-        var validation = Manifest.Validate(description);
+        var validation = ManifestValidator.Validate(description);
         Assert.True(validation.IsValid, string.Join("\n", validation.Diagnostics));
         Assert.Empty(validation.Warnings);
 

@@ -14,7 +14,7 @@ namespace MMICSharp.Manifests;
 /// string given as a number (<c>"Priority": 3</c> in <c>Properties</c>), a quoted boolean, an unknown enum value, broken
 /// JSON or a bad escape all throw <see cref="ManifestException"/> naming the file, line, column and field.</para>
 /// <para>Missing required fields are not a read error: the value keeps its default (<c>""</c>) and
-/// <see cref="Validate(MMUDescription)"/> reports it, so a tool can show every problem at once.</para>
+/// the validator of the packaging library (<c>MMIPackaging.Manifests.ManifestValidator</c>) reports it, so a tool can show every problem at once.</para>
 /// <para>Writing produces indented UTF-8 JSON without a BOM and with <c>"\n"</c> line ends: no <c>__isset</c>,
 /// optional fields only when set, enums as names.</para>
 /// </remarks>
@@ -28,7 +28,7 @@ public static class Manifest
 
     /// <summary>Reads an MMU manifest from a file.</summary>
     /// <param name="path">Path of the description.json file.</param>
-    /// <returns>The description as written in the file (the ID is not trimmed; see <see cref="Validate(MMUDescription)"/>).</returns>
+    /// <returns>The description as written in the file (the ID is not trimmed; the validator reports surrounding white space).</returns>
     /// <exception cref="ManifestException">The file cannot be read or is not a valid MMUDescription JSON.</exception>
     public static MMUDescription ReadMmuDescription(string path) => ReadFile<MMUDescription>(path);
 
@@ -156,16 +156,6 @@ public static class Manifest
             throw new ManifestException(path, null, null, null, $"cannot write the file: {e.Message}", e);
         }
     }
-
-    /// <summary>Checks an MMU manifest against the rules of the MMI paper §3.5; see <see cref="ManifestValidator"/>.</summary>
-    /// <param name="description">The manifest to check (not changed).</param>
-    /// <returns>Errors and warnings, each with the field it concerns.</returns>
-    public static ManifestValidationResult Validate(MMUDescription description) => ManifestValidator.Validate(description);
-
-    /// <summary>Checks an adapter or service manifest; see <see cref="ManifestValidator"/>.</summary>
-    /// <param name="description">The manifest to check (not changed).</param>
-    /// <returns>Errors and warnings, each with the field it concerns.</returns>
-    public static ManifestValidationResult Validate(MExecutableDescription description) => ManifestValidator.Validate(description);
 
     private static T ReadFile<T>(string path)
         where T : class

@@ -26,7 +26,7 @@ public abstract class LauncherFixture : IAsyncLifetime
     public async Task InitializeAsync()
     {
         _root = Path.Combine(Path.GetTempPath(), "mmi-cosim-tests", Guid.NewGuid().ToString("N"));
-        EnvironmentLayout.InitializeFrom(Path.Combine(RepositoryPaths.Root, "artifacts", "Environment"), _root, overwrite: false);
+        EnvironmentLayout.InitializeFrom(Path.Combine(RepositoryPaths.Artifacts, "Environment"), _root, overwrite: false);
         Host = LauncherHost.Start(new LauncherOptions
         {
             Environment = _root,

@@ -4,7 +4,7 @@ using MMICli;
 namespace MMI.Templates.Tests.Support;
 
 /// <summary>
-/// Runs the <c>mmi</c> command line in this process, as tests/Cli.Tests does, with its output captured through the
+/// Runs the <c>mmi</c> command line in this process, as tests/MMI.Cli.Tests does, with its output captured through the
 /// invocation's own writers (no process-wide console redirection).
 /// </summary>
 internal static class MmiCli

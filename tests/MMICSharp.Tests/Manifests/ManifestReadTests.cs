@@ -114,9 +114,6 @@ public class ManifestReadTests
 
         Assert.Null(d.ID);
         Assert.Null(d.MotionType);
-        var result = Manifest.Validate(d);
-        Assert.Contains(result.Diagnostics, diagnostic => diagnostic.Field == "ID");
-        Assert.Contains(result.Diagnostics, diagnostic => diagnostic.Field == "MotionType");
     }
 
     [Fact]

@@ -1,5 +1,6 @@
 using System.Net;
 using MMICSharp.Common.Communication;
+using MMIHosting.Server;
 using MMIStandard;
 
 namespace CoSimulation.Tests.Running.Fakes;

@@ -3,6 +3,7 @@ using System.Net;
 using MMICoSimulation.Running;
 using MMICSharp.Common;
 using MMICSharp.Common.Communication;
+using MMIHosting.Server;
 using MMIStandard;
 
 namespace CoSimulation.Tests.Running.Fakes;

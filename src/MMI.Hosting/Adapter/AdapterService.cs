@@ -1,0 +1,591 @@
+using System.Diagnostics;
+using System.Globalization;
+using MMIHosting.Adapter;
+using MMIHosting.Loading;
+using MMIHosting.Sessions;
+using MMICSharp.Common;
+using MMICSharp.Common.Communication;
+using MMIHosting.Server;
+using Microsoft.Extensions.Logging;
+using MMIStandard;
+
+namespace MMIHosting.Adapter;
+
+/// <summary>
+/// The <c>MMIAdapter</c> service: sessions, scene copies and MMU instances, with every MMU call forwarded to the right
+/// instance. Nothing a client sends can take the adapter down: bad ids, calls out of order and throwing or hanging
+/// MMUs are answered with a failure that says what went wrong.
+/// </summary>
+internal sealed class AdapterService : MMIAdapter.IAsync
+{
+    private readonly MmuCatalog _catalog;
+    private readonly SessionRegistry _sessions;
+    private readonly AdapterOptions _options;
+    private readonly ILogger _logger;
+    private readonly DateTime _runningSince = DateTime.UtcNow;
+    private readonly MMIAdapter.Iface _selfSync;
+    private long _lastAccessTicks = DateTime.UtcNow.Ticks;
+
+    public AdapterService(MmuCatalog catalog, SessionRegistry sessions, AdapterOptions options, MAdapterDescription description, ILogger logger)
+    {
+        _catalog = catalog;
+        _sessions = sessions;
+        _options = options;
+        _logger = logger;
+        Description = description;
+        _selfSync = new MMIAdapter.SyncFromAsync(this);
+    }
+
+    /// <summary>The adapter's registration record (Addresses[0] is where it listens).</summary>
+    public MAdapterDescription Description { get; }
+
+    // ---------------------------------------------------------------- MMU calls
+
+    public async Task<MBoolResponse> Initialize(MAvatarDescription avatarDescription, Dictionary<string, string> properties, string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        if (Resolve(sessionID, mmuID, out var scene, out var instance) is { } error)
+        {
+            return Failure("Initialize", error);
+        }
+
+        if (avatarDescription == null)
+        {
+            return Failure("Initialize", $"Initialize of MMU '{mmuID}' needs an avatar description; got none.");
+        }
+
+        IntermediateSkeleton skeleton;
+        try
+        {
+            skeleton = new IntermediateSkeleton();
+            skeleton.InitializeAnthropometry(avatarDescription);
+        }
+        catch (Exception e)
+        {
+            return Failure("Initialize", $"The avatar description '{avatarDescription.AvatarID}' cannot be used to build a skeleton: {e.Message}");
+        }
+
+        var outcome = await instance!.InvokeAsync("Initialize", unit =>
+        {
+            unit.SkeletonAccess = skeleton;
+            return unit.Initialize(avatarDescription, properties ?? []);
+        }, _options.CallBudget, scene!).ConfigureAwait(false);
+        var response = Respond("Initialize", instance, sessionID, outcome);
+        instance.IsInitialized = response.Successful;
+        return response;
+    }
+
+    public async Task<MBoolResponse> AssignInstruction(MInstruction instruction, MSimulationState simulationState, string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        if (Resolve(sessionID, mmuID, out var scene, out var instance, requireInitialized: true) is { } error)
+        {
+            return Failure("AssignInstruction", error);
+        }
+
+        if (instruction == null)
+        {
+            return Failure("AssignInstruction", $"AssignInstruction for MMU '{mmuID}' got no instruction.");
+        }
+
+        if (string.IsNullOrEmpty(instruction.ID))
+        {
+            return Failure("AssignInstruction", $"The instruction for MMU '{mmuID}' has no ID; events reference instructions by ID, so one is needed.");
+        }
+
+        var outcome = await instance!.InvokeAsync("AssignInstruction", unit => unit.AssignInstruction(instruction, simulationState), _options.CallBudget, scene!).ConfigureAwait(false);
+        var response = Respond("AssignInstruction", instance, sessionID, outcome);
+        if (response.Successful)
+        {
+            instance.CurrentInstructionId = instruction.ID;
+        }
+
+        return response;
+    }
+
+    public async Task<MSimulationResult> DoStep(double time, MSimulationState simulationState, string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        if (simulationState?.Current == null)
+        {
+            throw new MmiCallRefusedException($"DoStep for MMU '{mmuID}' in session '{sessionID}' needs a simulation state with the current posture; got none.");
+        }
+
+        if (Resolve(sessionID, mmuID, out var scene, out var instance, requireInitialized: true) is { } error)
+        {
+            return FailedStep(simulationState, null, error);
+        }
+
+        var outcome = await instance!.InvokeAsync("DoStep", unit => unit.DoStep(time, simulationState), _options.StepBudget, scene!).ConfigureAwait(false);
+        switch (outcome.Status)
+        {
+            case CallStatus.Completed when outcome.Value is { Posture: not null } result:
+                if (outcome.Elapsed > _options.StepBudget && _options.StepBudget != Timeout.InfiniteTimeSpan)
+                {
+                    Warn(instance, sessionID, $"DoStep took {Milliseconds(outcome.Elapsed)} ms, over the step budget of {Milliseconds(_options.StepBudget)} ms.");
+                }
+
+                return result;
+            case CallStatus.Completed:
+                return FailedStep(simulationState, instance, Warn(instance, sessionID, "DoStep returned no result (or one without a posture); the input posture is passed on."));
+            default:
+                return FailedStep(simulationState, instance, ExplainLines("DoStep", instance, sessionID, outcome, _options.StepBudget));
+        }
+    }
+
+    public async Task<List<MConstraint>> GetBoundaryConstraints(MInstruction instruction, string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        var (scene, instance) = ResolveOrRefuse(sessionID, mmuID);
+        var outcome = await instance.InvokeAsync("GetBoundaryConstraints", unit => unit.GetBoundaryConstraints(instruction), _options.CallBudget, scene).ConfigureAwait(false);
+        return Unwrap("GetBoundaryConstraints", instance, sessionID, outcome) ?? [];
+    }
+
+    public async Task<MBoolResponse> CheckPrerequisites(MInstruction instruction, string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        if (Resolve(sessionID, mmuID, out var scene, out var instance) is { } error)
+        {
+            return Failure("CheckPrerequisites", error);
+        }
+
+        if (instruction == null)
+        {
+            return Failure("CheckPrerequisites", $"CheckPrerequisites for MMU '{mmuID}' got no instruction.");
+        }
+
+        var outcome = await instance!.InvokeAsync("CheckPrerequisites", unit => unit.CheckPrerequisites(instruction), _options.CallBudget, scene!).ConfigureAwait(false);
+        return Respond("CheckPrerequisites", instance, sessionID, outcome);
+    }
+
+    public async Task<MBoolResponse> Abort(string instructionID, string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        if (Resolve(sessionID, mmuID, out var scene, out var instance) is { } error)
+        {
+            return Failure("Abort", error);
+        }
+
+        var outcome = await instance!.InvokeAsync("Abort", unit => unit.Abort(instructionID), _options.CallBudget, scene!).ConfigureAwait(false);
+        return Respond("Abort", instance, sessionID, outcome);
+    }
+
+    public async Task<MBoolResponse> Dispose(string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        if (Resolve(sessionID, mmuID, out var scene, out var instance) is { } error)
+        {
+            return Failure("Dispose", error);
+        }
+
+        var outcome = await instance!.InvokeAsync("Dispose", unit => unit.Dispose([]), _options.CallBudget, scene!).ConfigureAwait(false);
+        instance.IsInitialized = false;
+        return Respond("Dispose", instance, sessionID, outcome);
+    }
+
+    public async Task<Dictionary<string, string>> ExecuteFunction(string name, Dictionary<string, string> parameters, string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        var (scene, instance) = ResolveOrRefuse(sessionID, mmuID);
+        if (string.IsNullOrEmpty(name))
+        {
+            throw new MmiCallRefusedException($"ExecuteFunction for MMU '{mmuID}' needs a function name; got none.");
+        }
+
+        var outcome = await instance.InvokeAsync("ExecuteFunction", unit => unit.ExecuteFunction(name, parameters ?? []), _options.CallBudget, scene).ConfigureAwait(false);
+        return Unwrap($"ExecuteFunction '{name}'", instance, sessionID, outcome) ?? [];
+    }
+
+    public async Task<byte[]> CreateCheckpoint(string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        var (scene, instance) = ResolveOrRefuse(sessionID, mmuID);
+        var outcome = await instance.InvokeAsync("CreateCheckpoint", unit => unit.CreateCheckpoint(), _options.CallBudget, scene).ConfigureAwait(false);
+        return Unwrap("CreateCheckpoint", instance, sessionID, outcome)
+            ?? throw new MmiCallRefusedException(Warn(instance, sessionID, "CreateCheckpoint returned no data."));
+    }
+
+    public async Task<MBoolResponse> RestoreCheckpoint(string mmuID, string sessionID, byte[] checkpointData, CancellationToken cancellationToken = default)
+    {
+        if (Resolve(sessionID, mmuID, out var scene, out var instance) is { } error)
+        {
+            return Failure("RestoreCheckpoint", error);
+        }
+
+        if (checkpointData == null)
+        {
+            return Failure("RestoreCheckpoint", $"RestoreCheckpoint for MMU '{mmuID}' got no checkpoint data.");
+        }
+
+        var outcome = await instance!.InvokeAsync("RestoreCheckpoint", unit => unit.RestoreCheckpoint(checkpointData), _options.CallBudget, scene!).ConfigureAwait(false);
+        return Respond("RestoreCheckpoint", instance, sessionID, outcome);
+    }
+
+    // ---------------------------------------------------------------- adapter, sessions and scenes
+
+    public Task<Dictionary<string, string>> GetStatus(CancellationToken cancellationToken = default)
+    {
+        var status = new Dictionary<string, string>
+        {
+            ["Running since"] = _runningSince.ToString("u", CultureInfo.InvariantCulture),
+            ["Total Sessions"] = _sessions.SceneCount.ToString(CultureInfo.InvariantCulture),
+            ["Avatars"] = _sessions.AvatarCount.ToString(CultureInfo.InvariantCulture),
+            ["Loadable MMUs"] = _catalog.Loaded.Count.ToString(CultureInfo.InvariantCulture),
+            ["Version"] = AdapterInfo.Version,
+            ["Last Access"] = new DateTime(Interlocked.Read(ref _lastAccessTicks), DateTimeKind.Utc).ToString("u", CultureInfo.InvariantCulture),
+            ["Address"] = $"{Description.Addresses[0].Address}:{Description.Addresses[0].Port}",
+            ["MMU roots"] = string.Join(Path.PathSeparator, _catalog.Roots),
+        };
+        var problems = _catalog.Problems;
+        status["Broken packages"] = problems.Count(p => p.Kind == PackageProblemKind.Broken).ToString(CultureInfo.InvariantCulture);
+        status["Skipped packages"] = problems.Count(p => p.Kind == PackageProblemKind.Skipped).ToString(CultureInfo.InvariantCulture);
+        foreach (var problem in problems)
+        {
+            status[$"{problem.Kind} {problem.PackagePath}"] = problem.Reason;
+        }
+
+        Touch();
+        return Task.FromResult(status);
+    }
+
+    public Task<MAdapterDescription> GetAdapterDescription(CancellationToken cancellationToken = default) => Task.FromResult(Description);
+
+    public Task<MBoolResponse> CreateSession(string sessionID, CancellationToken cancellationToken = default)
+    {
+        Touch();
+        if (!SessionId.TryParse(sessionID, out var id))
+        {
+            return Task.FromResult(Failure("CreateSession", "CreateSession needs a session id (\"<scene>:<avatar>\"); got an empty one."));
+        }
+
+        var response = _sessions.Create(id) switch
+        {
+            SessionCreation.NewScene => new MBoolResponse(true, $"Created scene '{id.Scene}' with avatar '{id.Avatar}'."),
+            SessionCreation.NewAvatar => new MBoolResponse(true, $"Added avatar '{id.Avatar}' to scene '{id.Scene}'."),
+            _ => new MBoolResponse(false, $"Session '{id}' exists already; it was left as it is."),
+        };
+        _logger.LogInformation("CreateSession {Session}: {Result}", id, response.LogData[0]);
+        return Task.FromResult(response);
+    }
+
+    public async Task<MBoolResponse> CloseSession(string sessionID, CancellationToken cancellationToken = default)
+    {
+        Touch();
+        if (!SessionId.TryParse(sessionID, out var id))
+        {
+            return Failure("CloseSession", "CloseSession needs a session id; got an empty one.");
+        }
+
+        var closed = _sessions.Close(id);
+        if (closed.Count == 0)
+        {
+            return Failure("CloseSession", UnknownSession(sessionID));
+        }
+
+        await DisposeAvatarsAsync(closed, "closed").ConfigureAwait(false);
+        return new MBoolResponse(true, $"Closed session '{id}'.");
+    }
+
+    public Task<MBoolResponse> PushScene(MSceneUpdate sceneUpdates, string sessionID, CancellationToken cancellationToken = default)
+    {
+        Touch();
+        if (!SessionId.TryParse(sessionID, out var id) || _sessions.FindScene(id) is not { } scene)
+        {
+            return Task.FromResult(Failure("PushScene", UnknownSession(sessionID)));
+        }
+
+        if (sceneUpdates == null)
+        {
+            return Task.FromResult(Failure("PushScene", $"PushScene for session '{sessionID}' got no scene update."));
+        }
+
+        MBoolResponse? response = null;
+        if (!scene.TryWrite(_options.CallBudget, s => response = s.Apply(sceneUpdates)))
+        {
+            return Task.FromResult(Failure("PushScene", $"The scene of session '{sessionID}' is in use by an MMU that has not returned for {Milliseconds(_options.CallBudget)} ms; the update was not applied."));
+        }
+
+        return Task.FromResult(response!);
+    }
+
+    public Task<List<MMUDescription>> GetLoadableMMUs(CancellationToken cancellationToken = default)
+    {
+        Touch();
+        return Task.FromResult(_catalog.Loaded.Select(m => m.Description).ToList());
+    }
+
+    public Task<List<MMUDescription>> GetMMus(string sessionID, CancellationToken cancellationToken = default)
+    {
+        var (_, avatar) = ResolveSessionOrRefuse(sessionID);
+        return Task.FromResult(avatar.Instances.Values.Select(i => i.Mmu.Description).OrderBy(d => d.ID, StringComparer.Ordinal).ToList());
+    }
+
+    public Task<MMUDescription> GetDescription(string mmuID, string sessionID, CancellationToken cancellationToken = default)
+    {
+        Touch();
+        // MOSIM's adapter looks the argument up by Name; clients that pass the ID are served as well.
+        var loaded = _catalog.Loaded;
+        var match = loaded.FirstOrDefault(m => m.ID == mmuID) ?? loaded.FirstOrDefault(m => m.Description.Name == mmuID);
+        if (match == null && SessionId.TryParse(sessionID, out var id) && _sessions.Find(id) is { } session)
+        {
+            match = session.Avatar.Instances.Values.Select(i => i.Mmu).FirstOrDefault(m => m.ID == mmuID || m.Description.Name == mmuID);
+        }
+
+        return Task.FromResult(match?.Description
+            ?? throw new MmiCallRefusedException($"No MMU with ID or Name '{mmuID}' is loadable here; loadable: {ListIds(loaded)}."));
+    }
+
+    public Task<List<MSceneObject>> GetScene(string sessionID, CancellationToken cancellationToken = default)
+    {
+        var (scene, _) = ResolveSessionOrRefuse(sessionID);
+        return Task.FromResult(scene.Read(s => s.GetSceneObjects()));
+    }
+
+    public Task<MSceneUpdate> GetSceneChanges(string sessionID, CancellationToken cancellationToken = default)
+    {
+        var (scene, _) = ResolveSessionOrRefuse(sessionID);
+        return Task.FromResult(scene.Read(s => s.GetSceneChanges()));
+    }
+
+    public Task<Dictionary<string, string>> LoadMMUs(List<string> mmus, string sessionID, CancellationToken cancellationToken = default)
+    {
+        Touch();
+        if (!SessionId.TryParse(sessionID, out var id) || _sessions.FindScene(id) is not { } scene || _sessions.FindOrAddAvatar(id) is not { } avatar)
+        {
+            throw new MmiCallRefusedException(UnknownSession(sessionID));
+        }
+
+        var loaded = new Dictionary<string, string>(StringComparer.Ordinal);
+        foreach (var mmuId in (mmus ?? []).Where(m => m != null).Distinct(StringComparer.Ordinal))
+        {
+            lock (avatar.LoadLock)
+            {
+                if (avatar.Instances.TryGetValue(mmuId, out var existing))
+                {
+                    loaded[mmuId] = existing.InstanceId;
+                    continue;
+                }
+
+                if (_catalog.FindById(mmuId) is not { } mmu)
+                {
+                    _logger.LogWarning("LoadMMUs {Session}: no loadable MMU has ID '{MmuId}'; skipped. Loadable: {Loadable}", id, mmuId, ListIds(_catalog.Loaded));
+                    continue;
+                }
+
+                if (CreateInstance(mmu, scene, id) is { } instance)
+                {
+                    avatar.Instances[mmuId] = instance;
+                    loaded[mmuId] = instance.InstanceId;
+                }
+            }
+        }
+
+        return Task.FromResult(loaded);
+    }
+
+    private MmuInstance? CreateInstance(LoadedMmu mmu, SceneSession scene, SessionId id)
+    {
+        IMotionModelUnitDev unit;
+        try
+        {
+            unit = mmu.CreateInstance();
+        }
+        catch (Exception e)
+        {
+            var inner = e is System.Reflection.TargetInvocationException { InnerException: { } cause } ? cause : e;
+            _logger.LogError("LoadMMUs {Session}: creating MMU '{MmuId}' failed: {Type}: {Message}", id, mmu.ID, inner.GetType().Name, inner.Message);
+            return null;
+        }
+
+        try
+        {
+            unit.ID = mmu.Description.ID;
+            unit.Name = mmu.Description.Name;
+            unit.SceneAccess = scene.Scene;
+            unit.SkeletonAccess = new IntermediateSkeleton();
+            unit.ServiceAccess = _options.RegisterAddress is { } register ? new ServiceAccess(register, id.ToString()) : ServiceAccessUnavailable.Instance;
+            unit.AdapterEndpoint = new AdapterEndpoint { Instance = _selfSync, Description = Description, MMIRegisterAddress = _options.RegisterAddress };
+        }
+        catch (Exception e)
+        {
+            // Property setters are MMU code too.
+            _logger.LogError("LoadMMUs {Session}: setting up MMU '{MmuId}' failed: {Type}: {Message}", id, mmu.ID, e.GetType().Name, e.Message);
+            mmu.Release();
+            return null;
+        }
+
+        return new MmuInstance(mmu, unit, Guid.NewGuid().ToString());
+    }
+
+    // ---------------------------------------------------------------- session lifetime
+
+    /// <summary>Closes the scenes idle for longer than the session timeout.</summary>
+    public async Task<int> CloseIdleSessionsAsync()
+    {
+        var idle = _sessions.RemoveIdle(_options.SessionTimeout);
+        foreach (var scene in idle)
+        {
+            _logger.LogInformation("Closed scene '{Scene}' ({Avatars} avatars): idle for more than {Timeout}.", scene.SceneId, scene.Avatars.Count, _options.SessionTimeout);
+            await DisposeAvatarsAsync(scene.Avatars.Values.ToArray(), "idle").ConfigureAwait(false);
+        }
+
+        return idle.Count;
+    }
+
+    /// <summary>Closes every session (shutdown).</summary>
+    public async Task CloseAllSessionsAsync()
+    {
+        foreach (var scene in _sessions.RemoveAll())
+        {
+            await DisposeAvatarsAsync(scene.Avatars.Values.ToArray(), "shutdown").ConfigureAwait(false);
+        }
+    }
+
+    private async Task DisposeAvatarsAsync(IEnumerable<AvatarSession> avatars, string why)
+    {
+        foreach (var (avatar, instance) in avatars.SelectMany(a => a.Instances.Values.Select(i => (a, i))))
+        {
+            // The MMU gets its Dispose; whatever it does, the instance is given back so a retired package can unload.
+            var outcome = await instance.InvokeAsync("Dispose", unit =>
+            {
+                var response = unit.Dispose([]);
+                (unit.ServiceAccess as IDisposable)?.Dispose();
+                return response;
+            }, _options.CallBudget, avatar.Scene).ConfigureAwait(false);
+            if (outcome.Status != CallStatus.Completed)
+            {
+                _logger.LogWarning("Disposing MMU '{MmuId}' ({Why}) did not complete: {Status} {Message}", instance.MmuId, why, outcome.Status, outcome.Error?.Message);
+            }
+
+            instance.Release();
+        }
+    }
+
+    // ---------------------------------------------------------------- helpers
+
+    private void Touch() => Interlocked.Exchange(ref _lastAccessTicks, DateTime.UtcNow.Ticks);
+
+    private string? Resolve(string sessionID, string mmuID, out SceneSession? scene, out MmuInstance? instance, bool requireInitialized = false)
+    {
+        Touch();
+        scene = null;
+        instance = null;
+        if (!SessionId.TryParse(sessionID, out var id) || _sessions.Find(id) is not { } session)
+        {
+            return UnknownSession(sessionID);
+        }
+
+        scene = session.Scene;
+        if (string.IsNullOrEmpty(mmuID) || !session.Avatar.Instances.TryGetValue(mmuID, out instance))
+        {
+            var loaded = session.Avatar.Instances.Keys.Order(StringComparer.Ordinal).ToArray();
+            return $"MMU '{mmuID}' is not loaded in session '{sessionID}' (loaded: {(loaded.Length == 0 ? "none" : string.Join(", ", loaded))}); call LoadMMUs first.";
+        }
+
+        if (requireInitialized && !instance.IsInitialized)
+        {
+            return $"MMU '{mmuID}' in session '{sessionID}' is not initialized; call Initialize first.";
+        }
+
+        return null;
+    }
+
+    private (SceneSession Scene, MmuInstance Instance) ResolveOrRefuse(string sessionID, string mmuID)
+    {
+        if (Resolve(sessionID, mmuID, out var scene, out var instance) is { } error)
+        {
+            throw new MmiCallRefusedException(error);
+        }
+
+        return (scene!, instance!);
+    }
+
+    private (SceneSession Scene, AvatarSession Avatar) ResolveSessionOrRefuse(string sessionID)
+    {
+        Touch();
+        if (!SessionId.TryParse(sessionID, out var id) || _sessions.Find(id) is not { } session)
+        {
+            throw new MmiCallRefusedException(UnknownSession(sessionID));
+        }
+
+        return session;
+    }
+
+    private string UnknownSession(string? sessionID) => string.IsNullOrEmpty(sessionID)
+        ? "No session id given; call CreateSession(\"<scene>:<avatar>\") and pass that id."
+        : $"Unknown session '{sessionID}': call CreateSession first (it may have been closed, or idle for longer than {_options.SessionTimeout}).";
+
+    private static string ListIds(IEnumerable<LoadedMmu> mmus)
+    {
+        var ids = mmus.Select(m => m.ID).ToArray();
+        return ids.Length == 0 ? "none" : string.Join(", ", ids);
+    }
+
+    private MBoolResponse Failure(string method, string message)
+    {
+        _logger.LogWarning("{Method} refused: {Message}", method, message);
+        return new MBoolResponse(false, message);
+    }
+
+    private MBoolResponse Respond(string method, MmuInstance instance, string sessionID, CallOutcome<MBoolResponse> outcome)
+    {
+        return outcome.Status switch
+        {
+            CallStatus.Completed when outcome.Value != null => outcome.Value,
+            CallStatus.Completed => new MBoolResponse(false, Warn(instance, sessionID, $"{method} returned no response.")),
+            _ => new MBoolResponse(false, ExplainLines(method, instance, sessionID, outcome, _options.CallBudget)),
+        };
+    }
+
+    private T? Unwrap<T>(string method, MmuInstance instance, string sessionID, CallOutcome<T> outcome) where T : class
+    {
+        if (outcome.Status == CallStatus.Completed)
+        {
+            return outcome.Value;
+        }
+
+        throw new MmiCallRefusedException(string.Join(Environment.NewLine, ExplainLines(method, instance, sessionID, outcome, _options.CallBudget)));
+    }
+
+    private string[] ExplainLines<T>(string method, MmuInstance instance, string sessionID, CallOutcome<T> outcome, TimeSpan budget)
+    {
+        var message = Explain(method, instance, sessionID, outcome, budget);
+        var top = outcome.Error?.StackTrace?.Split('\n', 2)[0].Trim();
+        return string.IsNullOrEmpty(top) ? [message] : [message, top];
+    }
+
+    private string Explain<T>(string method, MmuInstance instance, string sessionID, CallOutcome<T> outcome, TimeSpan budget)
+    {
+        var message = outcome.Status switch
+        {
+            CallStatus.Threw => $"MMU '{instance.MmuId}' threw {outcome.Error!.GetType().Name} in {method}: {outcome.Error.Message}",
+            CallStatus.TimedOut => $"MMU '{instance.MmuId}' did not return from {method} within its budget of {Milliseconds(budget)} ms; the call was answered without its result and the MMU refuses calls until it returns.",
+            CallStatus.Busy => $"MMU '{instance.MmuId}' is still running {outcome.BusyWith}, which exceeded its budget; {method} was not started.",
+            _ => $"{method} of MMU '{instance.MmuId}' failed.",
+        };
+        _logger.LogWarning("Session {Session}: {Message}", sessionID, message);
+        if (outcome.Error != null)
+        {
+            _logger.LogDebug(outcome.Error, "{Method} of MMU {MmuId} threw", method, instance.MmuId);
+        }
+
+        return message;
+    }
+
+    private string Warn(MmuInstance instance, string sessionID, string message)
+    {
+        _logger.LogWarning("Session {Session}, MMU {MmuId}: {Message}", sessionID, instance.MmuId, message);
+        return message;
+    }
+
+    private MSimulationResult FailedStep(MSimulationState state, MmuInstance? instance, params string[] message)
+    {
+        if (instance == null)
+        {
+            _logger.LogWarning("DoStep refused: {Message}", message[0]);
+        }
+
+        return new MSimulationResult
+        {
+            Posture = state.Current,
+            Constraints = state.Constraints ?? [],
+            Events = [new MSimulationEvent { Name = "DoStep failed", Type = mmiConstants.MSimulationEvent_Exception, Reference = instance?.CurrentInstructionId ?? string.Empty }],
+            SceneManipulations = [],
+            DrawingCalls = [],
+            LogData = [.. message],
+        };
+    }
+
+    private static string Milliseconds(TimeSpan span) => span.TotalMilliseconds.ToString("0.#", CultureInfo.InvariantCulture);
+}

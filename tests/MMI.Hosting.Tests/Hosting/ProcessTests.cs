@@ -1,0 +1,149 @@
+using System.Diagnostics;
+using MMI.Hosting.Tests.Support;
+using MMIHosting.Adapter;
+using MMICSharp.Common.Communication;
+using MMI.Tests;
+using MMIStandard;
+
+namespace MMI.Hosting.Tests.Hosting;
+
+/// <summary>The adapter as MOSIM's launcher starts it: a separate process with -a/-r/-m.</summary>
+public sealed class ProcessTests
+{
+    [Fact]
+    public async Task Started_with_mosim_flags_it_registers_serves_and_unregisters_on_sigterm()
+    {
+        await using var register = FakeRegister.Start();
+        using var root = FixturePackages.CreateRoot(FixturePackages.Scripted);
+        var port = RegistrationTests.FreePort();
+        using var process = StartAdapter($"-a 127.0.0.1:{port} -r 127.0.0.1:{register.Port} -m \"{root.Path}\"");
+        try
+        {
+            Assert.True(await register.WaitForAsync(r => r.Adapters.Count == 1), "the adapter process did not register: " + process.Output());
+            var adapter = register.Adapters.Values.Single();
+            Assert.Equal(port, adapter.Addresses[0].Port);
+
+            using var client = new MMIAdapter.Client(await ThriftConnection.OpenAsync(adapter.Addresses[0]));
+            await Sessions.OpenAsync(client, "scene:avatar", FixturePackages.ScriptedId);
+            var state = Postures.State("avatar");
+            await client.AssignInstruction(Postures.Instruction("i-1", ("Steps", "2")), state, FixturePackages.ScriptedId, "scene:avatar");
+            await client.DoStep(0.1, state, FixturePackages.ScriptedId, "scene:avatar");
+            var end = await client.DoStep(0.1, state, FixturePackages.ScriptedId, "scene:avatar");
+            Assert.Contains(end.Events, e => e.Type == mmiConstants.MSimulationEvent_End);
+        }
+        finally
+        {
+            Signal(process, "TERM");
+        }
+
+        Assert.True(process.WaitForExit(15000), "the adapter did not stop on SIGTERM");
+        Assert.Equal(0, process.ExitCode);
+        Assert.Empty(register.Adapters);
+        Assert.Contains("Unregistered", process.Output());
+    }
+
+    [Fact]
+    public async Task A_port_in_use_is_a_clear_error()
+    {
+        var busy = new System.Net.Sockets.TcpListener(System.Net.IPAddress.Loopback, 0);
+        busy.Start();
+        try
+        {
+            var port = ((System.Net.IPEndPoint)busy.LocalEndpoint).Port;
+            using var process = StartAdapter($"-a 127.0.0.1:{port} --no-register");
+            Assert.True(process.WaitForExit(20000));
+            await Task.Delay(100);
+            Assert.Equal(AdapterCommandLine.BindError, process.ExitCode);
+            Assert.Contains($"Cannot listen on 127.0.0.1:{port}", process.Output());
+        }
+        finally
+        {
+            busy.Stop();
+        }
+    }
+
+    private static CapturedProcess StartAdapter(string arguments)
+    {
+        var dll = RepositoryPaths.BuiltExecutable("src/Adapter.CSharp", "MMIAdapterCSharp");
+        var info = new ProcessStartInfo("dotnet", $"\"{dll}\" {arguments}")
+        {
+            RedirectStandardOutput = true,
+            RedirectStandardError = true,
+            UseShellExecute = false,
+        };
+        return new CapturedProcess(Process.Start(info)!);
+    }
+
+    private static void Signal(Process process, string signal)
+    {
+        if (!process.HasExited)
+        {
+            Process.Start("kill", $"-{signal} {process.Id}")!.WaitForExit();
+        }
+    }
+}
+
+/// <summary>A child process whose output is collected as it runs.</summary>
+internal sealed class CapturedProcess : IDisposable
+{
+    private readonly System.Text.StringBuilder _output = new();
+
+    public CapturedProcess(Process process)
+    {
+        Process = process;
+        process.OutputDataReceived += (_, e) => Append(e.Data);
+        process.ErrorDataReceived += (_, e) => Append(e.Data);
+        process.BeginOutputReadLine();
+        process.BeginErrorReadLine();
+    }
+
+    public Process Process { get; }
+
+    public int Id => Process.Id;
+
+    public bool HasExited => Process.HasExited;
+
+    public int ExitCode => Process.ExitCode;
+
+    public bool WaitForExit(int milliseconds)
+    {
+        var exited = Process.WaitForExit(milliseconds);
+        if (exited)
+        {
+            Process.WaitForExit();
+        }
+
+        return exited;
+    }
+
+    public string Output()
+    {
+        lock (_output)
+        {
+            return _output.ToString();
+        }
+    }
+
+    private void Append(string? line)
+    {
+        if (line != null)
+        {
+            lock (_output)
+            {
+                _output.AppendLine(line);
+            }
+        }
+    }
+
+    public void Dispose()
+    {
+        if (!Process.HasExited)
+        {
+            Process.Kill(entireProcessTree: true);
+        }
+
+        Process.Dispose();
+    }
+
+    public static implicit operator Process(CapturedProcess captured) => captured.Process;
+}

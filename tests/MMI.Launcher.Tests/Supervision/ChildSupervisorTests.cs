@@ -1,0 +1,126 @@
+using MMILauncher.Environment;
+using MMILauncher.Supervision;
+using Microsoft.Extensions.Logging.Abstractions;
+using MMIStandard;
+
+namespace MMI.Launcher.Tests.Supervision;
+
+/// <summary>Supervision of real child processes (bash scripts standing in for adapters).</summary>
+public sealed class ChildSupervisorTests : IDisposable
+{
+    private static readonly SupervisionPolicy Fast = new()
+    {
+        FirstRestartDelay = TimeSpan.FromMilliseconds(50),
+        MaxRestartDelay = TimeSpan.FromMilliseconds(200),
+        CrashLoopLimit = 4,
+        CrashLoopWindow = TimeSpan.FromSeconds(30),
+        StopTimeout = TimeSpan.FromSeconds(1),
+    };
+
+    private readonly EnvironmentLayout _environment = new EnvironmentLayout(Path.Combine(Path.GetTempPath(), "mmi-launcher-tests", Guid.NewGuid().ToString("N"))).EnsureCreated();
+
+    public void Dispose() => Directory.Delete(_environment.Root, recursive: true);
+
+    private ChildSupervisor Supervise(string name, string script, SupervisionPolicy? policy = null)
+    {
+        var folder = Path.Combine(_environment.Adapters, name);
+        Directory.CreateDirectory(folder);
+        File.WriteAllText(Path.Combine(folder, "run.sh"), script);
+        File.WriteAllText(Path.Combine(folder, "description.json"),
+            $$"""{ "Name": "{{name}}", "ID": "test:{{name}}/1", "Language": "C#", "ExecutableName": "run.sh", "Author": "t", "Version": "1" }""");
+        var entry = ExecutableEntry.Read(folder, ExecutableKind.Adapter);
+        return new ChildSupervisor(entry, _environment, new MIPAddress("127.0.0.1", 9009), new PortAllocator(System.Net.IPAddress.Loopback, 20000, 20999), policy ?? Fast, NullLogger.Instance);
+    }
+
+    private static async Task<bool> WaitAsync(Func<bool> condition, int seconds = 20)
+    {
+        var deadline = DateTime.UtcNow.AddSeconds(seconds);
+        while (!condition() && DateTime.UtcNow < deadline)
+        {
+            await Task.Delay(25);
+        }
+
+        return condition();
+    }
+
+    [Fact]
+    public async Task A_child_gets_mosims_arguments_and_its_output_goes_to_its_log()
+    {
+        await using var child = Supervise("Echo", "echo \"args: $@\"\nexec sleep 30\n");
+        child.Start();
+        Assert.True(await WaitAsync(() => child.Tail.Count > 0));
+        Assert.Equal(ChildState.Running, child.State);
+        Assert.Equal($"args: -a 127.0.0.1:{child.Port} -r 127.0.0.1:9009 -m {_environment.Mmus}", child.Tail[0]);
+        Assert.InRange(child.Port, 20000, 20999);
+        Assert.True(await WaitAsync(() => File.Exists(child.LogFile) && ReadShared(child.LogFile).Contains("args: -a")));
+    }
+
+    [Fact]
+    public async Task A_crashing_child_is_restarted_with_backoff_until_the_crash_loop_limit()
+    {
+        await using var child = Supervise("Crash", "echo \"crash number $$\"\nexit 3\n");
+        child.Start();
+        Assert.True(await WaitAsync(() => child.State == ChildState.CrashLoop), $"state {child.State}");
+        Assert.Equal(Fast.CrashLoopLimit - 1, child.Restarts);
+        Assert.Contains("exited 4 times", child.Problem);
+        Assert.Contains("last exit code 3", child.Problem);
+        Assert.Contains(child.Tail, line => line.StartsWith("crash number", StringComparison.Ordinal));
+        Assert.Equal(4, ReadShared(child.LogFile).Split("exited with code 3").Length - 1);
+    }
+
+    [Fact]
+    public async Task Stop_sends_sigterm_and_kills_a_child_that_ignores_it()
+    {
+        await using var polite = Supervise("Polite", "trap 'echo got TERM; exit 0' TERM\necho ready\nwhile true; do sleep 0.05; done\n");
+        await using var stubborn = Supervise("Stubborn", "trap '' TERM\necho ready\nwhile true; do sleep 0.05; done\n");
+        polite.Start();
+        stubborn.Start();
+        Assert.True(await WaitAsync(() => polite.Tail.Contains("ready") && stubborn.Tail.Contains("ready")));
+        var politePid = polite.ProcessId!.Value;
+        var stubbornPid = stubborn.ProcessId!.Value;
+
+        var watch = System.Diagnostics.Stopwatch.StartNew();
+        await polite.StopAsync();
+        Assert.True(watch.Elapsed < Fast.StopTimeout, "the polite child was killed instead of stopping");
+        Assert.True(await WaitAsync(() => polite.Tail.Contains("got TERM"), 5));
+        await stubborn.StopAsync();
+        Assert.Equal(ChildState.Stopped, stubborn.State);
+        Assert.False(IsAlive(politePid));
+        Assert.False(IsAlive(stubbornPid));
+    }
+
+    [Fact]
+    public async Task A_missing_interpreter_fails_clearly_without_restarts()
+    {
+        var folder = Path.Combine(_environment.Services, "NoInterpreter");
+        Directory.CreateDirectory(folder);
+        File.WriteAllText(Path.Combine(folder, "svc.py"), "");
+        File.WriteAllText(Path.Combine(folder, "description.json"),
+            """{ "Name": "NoInterpreter", "ID": "t:n/1", "Language": "Python", "ExecutableName": "svc.py", "Author": "t", "Version": "1", "Properties": { "Interpreter": "/no/such/python" } }""");
+        await using var child = new ChildSupervisor(ExecutableEntry.Read(folder, ExecutableKind.Service), _environment, new MIPAddress("127.0.0.1", 9009),
+            new PortAllocator(System.Net.IPAddress.Loopback, 21000, 21100), Fast, NullLogger.Instance);
+        child.Start();
+        Assert.True(await WaitAsync(() => child.State == ChildState.Failed));
+        Assert.Contains("/no/such/python", child.Problem);
+        Assert.Equal(0, child.Restarts);
+    }
+
+    internal static bool IsAlive(int pid)
+    {
+        try
+        {
+            using var process = System.Diagnostics.Process.GetProcessById(pid);
+            return !process.HasExited;
+        }
+        catch (ArgumentException)
+        {
+            return false;
+        }
+    }
+
+    private static string ReadShared(string path)
+    {
+        using var stream = new FileStream(path, FileMode.Open, FileAccess.Read, FileShare.ReadWrite);
+        return new StreamReader(stream).ReadToEnd();
+    }
+}
