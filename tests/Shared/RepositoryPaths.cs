@@ -1,8 +1,8 @@
 namespace MMI.Tests;
 
 /// <summary>
-/// Finds the repository and the shared specification folder from a test's output directory,
-/// so tests run the same in a work tree, a fresh clone and CI (where shared/ sits beside the clone).
+/// Finds the repository from a test's output directory, so tests run the same in a work tree, a fresh clone and CI.
+/// Everything a test reads lives inside the repository.
 /// </summary>
 internal static class RepositoryPaths
 {
@@ -11,23 +11,8 @@ internal static class RepositoryPaths
     /// <summary>The folder that holds MMI.sln.</summary>
     public static string Root => LazyRoot.Value;
 
-    /// <summary>The shared/ folder beside the repository (the paper, the specs and the wire vectors).</summary>
-    public static string Shared
-    {
-        get
-        {
-            var candidate = Path.GetFullPath(Path.Combine(Root, "..", "shared"));
-            if (!Directory.Exists(candidate))
-            {
-                throw new DirectoryNotFoundException($"The shared folder was expected beside the repository at {candidate}.");
-            }
-
-            return candidate;
-        }
-    }
-
-    /// <summary>shared/vectors: the byte-level Thrift test vectors.</summary>
-    public static string Vectors => Path.Combine(Shared, "vectors");
+    /// <summary>testdata/: the wire vectors, the skeleton forward-kinematics vectors and MOSIM's IDL tables.</summary>
+    public static string TestData => Path.Combine(Root, "testdata");
 
     private static string FindRoot()
     {

@@ -9,19 +9,21 @@ using Thrift.Transport.Client;
 namespace MMICSharp.Tests.Manifests;
 
 /// <summary>
-/// Cross-checks the JSON rules against the independent wire vectors in shared/vectors: each vector's value is
+/// Cross-checks the JSON rules against the independent wire vectors in testdata/wire-vectors: each vector's value is
 /// rewritten the way MOSIM writes files (enums as names or numbers, "__isset" and unknown keys in every struct),
 /// read with the manifest reader, and encoded with Thrift; the bytes must equal the vector's compact encoding. So the
 /// reader sets exactly the fields (and __isset flags) the vector has, and writing then reading keeps them.
 /// </summary>
 public class WireVectorTests
 {
+    private static readonly string Vectors = Path.Combine(RepositoryPaths.TestData, "wire-vectors");
+
     public static TheoryData<string> StructVectors()
     {
         var data = new TheoryData<string>();
-        foreach (var file in Directory.GetFiles(RepositoryPaths.Vectors, "*.json").Select(Path.GetFileName).Order(StringComparer.Ordinal))
+        foreach (var file in Directory.GetFiles(Vectors, "*.json").Select(Path.GetFileName).Order(StringComparer.Ordinal))
         {
-            if (!file!.StartsWith("msg_", StringComparison.Ordinal) && file != "skeleton_fk.json")
+            if (!file!.StartsWith("msg_", StringComparison.Ordinal))
             {
                 data.Add(file);
             }
@@ -62,11 +64,11 @@ public class WireVectorTests
 
     private static (Type Type, string MosimJson, byte[] Compact) Load(string file)
     {
-        var vector = JObject.Parse(File.ReadAllText(Path.Combine(RepositoryPaths.Vectors, file)));
+        var vector = JObject.Parse(File.ReadAllText(Path.Combine(Vectors, file)));
         var type = Type.GetType($"MMIStandard.{(string)vector["type"]!}, MMIStandard", throwOnError: true)!;
         var counter = 0;
         var mosim = ToMosimStyle(vector["value"]!, type, ref counter);
-        var compact = File.ReadAllBytes(Path.Combine(RepositoryPaths.Vectors, (string)vector["encodings"]!["compact"]!));
+        var compact = File.ReadAllBytes(Path.Combine(Vectors, (string)vector["encodings"]!["compact"]!));
         return (type, mosim.ToString(), compact);
     }
 

@@ -4,11 +4,12 @@ using MMIStandard;
 
 namespace MMICSharp.Tests.Skeleton;
 
-/// <summary>Loads shared/vectors/skeleton_fk.json: an avatar and PostureData cases with every joint's expected global transform.</summary>
+/// <summary>Loads testdata/skeleton-fk/skeleton_fk.json: an avatar and PostureData cases with every joint's expected global
+/// transform (where the file comes from: testdata/skeleton-fk/README.md).</summary>
 internal static class SkeletonFkVectors
 {
     private static readonly Lazy<JsonDocument> Document = new(() =>
-        JsonDocument.Parse(File.ReadAllText(Path.Combine(RepositoryPaths.Vectors, "skeleton_fk.json"))));
+        JsonDocument.Parse(File.ReadAllText(Path.Combine(RepositoryPaths.TestData, "skeleton-fk", "skeleton_fk.json"))));
 
     public const string AvatarId = "fk-avatar";
 

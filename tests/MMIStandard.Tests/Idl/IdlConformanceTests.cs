@@ -1,13 +1,13 @@
 namespace MMI.Tests.Wire.Idl;
 
 /// <summary>
-/// thrift/*.thrift against the Part A tables of shared/spec/mmi-wire.md, which were taken from MOSIM's IDL:
-/// any difference in ids, requiredness, types or names is a potential wire incompatibility.
+/// thrift/*.thrift against MOSIM's IDL, recorded as tables in testdata/mosim-idl/mosim-idl.json: any difference in
+/// ids, requiredness, types or names is a potential wire incompatibility.
 /// </summary>
 public sealed class IdlConformanceTests
 {
     private static readonly Lazy<IReadOnlyList<IdlFile>> Spec = new(() =>
-        SpecTablesParser.Parse(File.ReadAllText(Path.Combine(RepositoryPaths.Shared, "spec", "mmi-wire.md"))));
+        MosimIdlTables.Load(MosimIdlTables.DefaultPath));
 
     private static readonly Lazy<IReadOnlyList<IdlFile>> Thrift = new(() =>
         Directory.EnumerateFiles(Path.Combine(RepositoryPaths.Root, "thrift"), "*.thrift")
@@ -28,7 +28,7 @@ public sealed class IdlConformanceTests
     public void Each_idl_file_matches_the_spec(string file)
     {
         var spec = Spec.Value.SingleOrDefault(f => f.Name == file);
-        Assert.True(spec != null, $"{file}.thrift has no section in mmi-wire.md Part A.");
+        Assert.True(spec != null, $"{file}.thrift has no entry in testdata/mosim-idl/mosim-idl.json.");
         var differences = IdlComparer.Compare(spec!, Thrift.Value.Single(f => f.Name == file));
         Assert.True(differences.Count == 0, string.Join("\n", differences));
     }
@@ -38,7 +38,8 @@ public sealed class IdlConformanceTests
     [InlineData("idl")]
     public void Totals_are_those_of_the_standard(string source)
     {
-        // The totals stated in Part A's introduction; they catch a table the parser silently skipped.
+        // MOSIM's IDL has 64 structs, 11 enums, 19 services with 136 methods and 11 constants; the totals catch a table
+        // lost from the data file or skipped by a parser.
         var files = source == "spec" ? Spec.Value : Thrift.Value;
         Assert.Equal(64, files.Sum(f => f.Structs.Count));
         Assert.Equal(11, files.Sum(f => f.Enums.Count));
@@ -72,5 +73,17 @@ public sealed class IdlConformanceTests
             .Replace("2: i32 answer", "2: i64 answer", StringComparison.Ordinal);
         difference = Assert.Single(IdlComparer.Compare(Spec.Value.Single(f => f.Name == "AJAN"), ThriftIdlParser.Parse("AJAN", ajan)));
         Assert.Contains("AJAN.thrift: service MAJANService.ReceiveAsync: argument #2", difference, StringComparison.Ordinal);
+    }
+
+    [Theory]
+    [InlineData("""{"files": [{"file": "math.thrift", "structs": [{"name": "MVector3", "fields": [[1, "double", "X"]]}], "enums": [], "services": [], "constants": []}]}""", "expected 4 entries")]
+    [InlineData("""{"files": [{"file": "math.thrift", "structs": [{"name": "MVector3", "fields": [[1, "mandatory", "double", "X"]]}], "enums": [], "services": [], "constants": []}]}""", "requiredness 'mandatory'")]
+    [InlineData("""{"files": [{"file": "math.thrift", "structs": [], "services": [], "constants": []}]}""", "'enums' is missing")]
+    [InlineData("""{"files": [{"file": "math", "structs": [], "enums": [], "services": [], "constants": []}]}""", "does not end in .thrift")]
+    public void A_malformed_table_is_refused_not_read_as_empty(string json, string message)
+    {
+        // A table that lost a column or a section must not compare as "nothing to check".
+        var error = Assert.Throws<InvalidDataException>(() => MosimIdlTables.Parse(json, "test.json"));
+        Assert.Contains(message, error.Message, StringComparison.Ordinal);
     }
 }

@@ -28,7 +28,7 @@ public sealed class StructRoundTripTests
     [Fact]
     public void Reflection_finds_every_struct_of_the_standard()
     {
-        // 64 is the Part A total of shared/spec/mmi-wire.md; fewer means the discovery below tests too little.
+        // MOSIM's IDL has 64 structs (testdata/mosim-idl/mosim-idl.json); fewer means the discovery below tests too little.
         Assert.Equal(64, ThriftFields.StandardStructs().Count);
     }
 

@@ -5,7 +5,7 @@ using System.Text.Json;
 namespace MMI.Tests.Wire.Vectors;
 
 /// <summary>
-/// The vector JSON conventions (see shared/vectors/README.md): structs keyed by IDL field name with only
+/// The vector JSON conventions (see testdata/wire-vectors/README.md): structs keyed by IDL field name with only
 /// the set fields, enums as {enum,name,value}, doubles as numbers or {"double":"Infinity"}, binary as
 /// {"base64":...}, string-keyed maps as objects and struct-keyed maps as [key, value] pairs.
 /// </summary>

@@ -2,7 +2,7 @@ using System.Text.Json;
 
 namespace MMI.Tests.Wire.Vectors;
 
-/// <summary>One vector of shared/vectors: its JSON description and its bytes in both protocols.</summary>
+/// <summary>One vector of testdata/wire-vectors: its JSON description and its bytes in both protocols.</summary>
 internal sealed class WireVector : IDisposable
 {
     private WireVector(string name, JsonDocument document)
@@ -20,15 +20,14 @@ internal sealed class WireVector : IDisposable
     /// <summary>RPC message vectors carry a service and method instead of a struct type.</summary>
     public bool IsMessage => Root.TryGetProperty("service", out _);
 
-    public static string Directory => RepositoryPaths.Vectors;
+    public static string Directory => Path.Combine(RepositoryPaths.TestData, "wire-vectors");
 
     /// <summary>
-    /// Every JSON file that has a .compact.bin or .binary.bin beside it is a wire vector; other JSON
-    /// (skeleton_fk.json) is data for other tests. New vectors are picked up without touching the tests.
+    /// Every JSON file of the folder is a wire vector (the folder holds nothing else), so a vector whose .bin files are
+    /// missing fails in <see cref="Bytes"/> instead of being skipped. New vectors are picked up without touching the tests.
     /// </summary>
     public static IEnumerable<string> Names() => System.IO.Directory.EnumerateFiles(Directory, "*.json")
         .Select(path => Path.GetFileNameWithoutExtension(path))
-        .Where(name => Enum.GetValues<WireProtocol>().Any(p => File.Exists(BinPath(name, p))))
         .OrderBy(name => name, StringComparer.Ordinal);
 
     public static string BinPath(string name, WireProtocol protocol) =>
