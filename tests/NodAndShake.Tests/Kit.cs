@@ -13,7 +13,7 @@ internal sealed class Kit
 {
     public const string AvatarId = "nod-avatar";
 
-    // From the default joint list in mmi-wire.md B.2: C4C5Joint holds PostureData 35-41, its rotation W,X,Y,Z at 38-41.
+    // From the default joint list (docs/wire.md §7.2): C4C5Joint holds PostureData 35-41, its rotation W,X,Y,Z at 38-41.
     public static readonly int[] NeckRotationIndices = [38, 39, 40, 41];
 
     public Kit(Dictionary<string, string>? initProperties = null)

@@ -4,7 +4,7 @@ namespace MMICoSimulation.Running;
 
 /// <summary>
 /// Where each joint's values sit in <c>MAvatarPostureValues.PostureData</c> for one avatar description: a depth-first,
-/// pre-order walk of the zero posture's joints with one value per channel (mmi-wire.md B.1), so postures can be merged
+/// pre-order walk of the zero posture's joints with one value per channel (docs/wire.md §7.1), so postures can be merged
 /// and blended joint by joint rather than value by value (a quaternion must be slerped as a whole).
 /// </summary>
 internal sealed class PostureLayout

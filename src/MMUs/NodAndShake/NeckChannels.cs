@@ -3,8 +3,8 @@ using MMIStandard;
 namespace MMUs.NodAndShake;
 
 /// <summary>
-/// Where the neck's four rotation values sit in PostureData, found from the avatar description alone (mmi-wire.md
-/// B.1: depth-first pre-order from the first joint, children in list order, one value per channel). Writing the
+/// Where the neck's four rotation values sit in PostureData, found from the avatar description alone (docs/wire.md
+/// §7.1: depth-first pre-order from the first joint, children in list order, one value per channel). Writing the
 /// output through these indices, instead of through a skeleton round trip, is what keeps every other value of the
 /// posture bit-identical to the input.
 /// </summary>

@@ -8,7 +8,7 @@ public class DefaultLayoutTests
 {
     private const string Avatar = "a1";
 
-    // mmi-wire.md B.2, row by row: ID, type, parent, channel count, first PostureData index (-1: none), unit offset.
+    // MOSIM's default joint list (docs/wire.md §7.2), row by row: ID, type, parent, channel count, first PostureData index (-1: none), unit offset.
     private static readonly (string Id, MJointType Type, string? Parent, int Channels, int Start, MVector3 Offset)[] B2 =
     [
         ("Root", MJointType.Root, null, 7, 0, new MVector3(0, 0, 0)),

@@ -9,7 +9,7 @@ namespace MMICSharp.Common;
 /// realistic segment lengths instead of unit offsets, so MMU developers and tests need not build one by hand.
 /// </summary>
 /// <remarks>
-/// The unit offsets are scaled the way MOSIM's retargeting does it (mmi-wire.md B.5), but from standard
+/// The unit offsets are scaled the way MOSIM's retargeting does it (docs/wire.md §7.5), but from standard
 /// anthropometric proportions of body height H (after Drillis &amp; Contini and Winter's segment tables, with the arm
 /// lengths chosen so that the fingertip-to-fingertip arm span equals H). In the zero posture the avatar stands at the
 /// origin on the ground plane y = 0, faces +Z (Unity forward) with its left side towards −X, and holds its arms

@@ -4,7 +4,7 @@ namespace MMICSharp.Common;
 
 /// <summary>
 /// The MOSIM intermediate skeleton: the default 64-joint zero posture every MMI avatar description starts from
-/// (shared/spec/mmi-wire.md B.2). Offsets are <b>unit</b> lengths that anthropometric scaling replaces
+/// (docs/wire.md §7.2). Offsets are <b>unit</b> lengths that anthropometric scaling replaces
 /// (see <see cref="DefaultAvatar"/>); with all joints animated its PostureData has 258 values.
 /// </summary>
 public static class ISDescription
@@ -39,7 +39,7 @@ public static class ISDescription
     public static List<MChannel> RotationChannels() => [MChannel.WRotation, MChannel.XRotation, MChannel.YRotation, MChannel.ZRotation];
 
     /// <summary>The 64 joints of the intermediate skeleton in depth-first pre-order (parents before children), with
-    /// MOSIM's unit offsets, offset rotations and channels (mmi-wire.md B.2).</summary>
+    /// MOSIM's unit offsets, offset rotations and channels (docs/wire.md §7.2).</summary>
     /// <returns>A new list of new <see cref="MJoint"/> objects the caller may change.</returns>
     public static List<MJoint> GetDefaultJointList()
     {

@@ -5,7 +5,7 @@ namespace MMICSharp.Common;
 /// <summary>
 /// The in-process MMI skeleton service (<see cref="MSkeletonAccess.Iface"/>): it holds one joint tree per avatar ID,
 /// reads and writes <see cref="MAvatarPostureValues.PostureData"/> in the layout the avatar description defines
-/// (mmi-wire.md B.1) and answers global and local joint queries by forward kinematics (B.4). Positions are in metres
+/// (docs/wire.md §7.1) and answers global and local joint queries by forward kinematics (§7.4). Positions are in metres
 /// in the Unity world frame (left-handed, Y up). Instances are thread-safe; calls are serialised.
 /// </summary>
 /// <remarks>
@@ -16,7 +16,7 @@ namespace MMICSharp.Common;
 /// overwrite a cache and are lost on the next recomputation). Calling <see cref="RecomputeCurrentPostureValues"/> after a
 /// set, as MOSIM MMUs do, still works.</description></item>
 /// <item><description>Translation channels keep full double precision by default. MOSIM casts them to float when
-/// PostureData is applied, and shared/vectors/skeleton_fk.json was generated that way; set
+/// PostureData is applied, and testdata/skeleton-fk/skeleton_fk.json was generated that way; set
 /// <see cref="RoundTranslationsToSingle"/> to reproduce MOSIM bit for bit.</description></item>
 /// <item><description><see cref="GetCurrentLocalPosture"/> is implemented (MOSIM throws).</description></item>
 /// <item><description>Invalid input (null description, unknown avatar or joint, too short PostureData) throws
@@ -91,7 +91,7 @@ public class IntermediateSkeleton : MSkeletonAccess.Iface
     }
 
     /// <summary>Restricts the joints <see cref="SetChannelData"/> reads values for. Non-animated joints consume no values
-    /// and keep their state; <see cref="GetCurrentPostureValues"/> still writes all joints (mmi-wire.md B.1.5).</summary>
+    /// and keep their state; <see cref="GetCurrentPostureValues"/> still writes all joints (docs/wire.md §7.1, item 5).</summary>
     /// <param name="avatarID">The avatar ID.</param>
     /// <param name="joints">The joint types to animate; types the skeleton does not have are ignored.</param>
     public void SetAnimatedJoints(string avatarID, List<MJointType> joints)

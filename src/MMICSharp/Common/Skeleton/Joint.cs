@@ -8,7 +8,7 @@ namespace MMICSharp.Common;
 /// Positions are in metres in the Unity world frame. Getters return copies, so changing them does not change the joint;
 /// use the skeleton's Set* methods instead.
 /// </summary>
-/// <remarks>Forward kinematics (mmi-wire.md B.4), with parent p, offset position o, offset rotation R, animated rotation q
+/// <remarks>Forward kinematics (docs/wire.md §7.4), with parent p, offset position o, offset rotation R, animated rotation q
 /// and animated translation t: <c>globalRot = globalRot_p·R·q</c>,
 /// <c>globalPos = globalRot_p·o + (globalRot_p·R)·t + globalPos_p</c>.</remarks>
 public sealed class Joint

@@ -262,7 +262,7 @@ public static class BvhSkeletonConverter
         return Enum.TryParse<MJointType>(name, ignoreCase: false, out var t) ? s.IndexOf(t) : -1;
     }
 
-    // The joint tree of a description with the intermediate skeleton's forward kinematics (mmi-wire.md B.4).
+    // The joint tree of a description with the intermediate skeleton's forward kinematics (docs/wire.md §7.4).
     private sealed class AvatarTree
     {
         private readonly Dictionary<string, int> _byId = new(StringComparer.Ordinal);

@@ -4,7 +4,7 @@ using MMIStandard;
 namespace MMUs.BlendReach.Kinematics;
 
 /// <summary>The joint tree of an avatar description, flattened into arrays for fast forward kinematics. It follows
-/// the intermediate skeleton's rules exactly (mmi-wire.md B.1, B.4): tree order = description order (parents first),
+/// the intermediate skeleton's rules exactly (docs/wire.md §7.1, §7.4): tree order = description order (parents first),
 /// <c>G_j = G_p·R_j·q_j</c>, <c>P_j = G_p·o_j + (G_p·R_j)·t_j + P_p</c>, PostureData W first.</summary>
 internal sealed class SkeletonModel
 {
