@@ -1,4 +1,4 @@
-// MMI standard: AJAN.thrift (wire-compatible with MOSIM; see shared/spec/mmi-wire.md)
+// MMI standard: AJAN.thrift (wire-compatible with MOSIM; see docs/wire.md)
 
 namespace java de.mosim.mmi.agent
 namespace netstd MMIStandard

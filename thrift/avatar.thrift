@@ -1,4 +1,4 @@
-// MMI standard: avatar.thrift (wire-compatible with MOSIM; see shared/spec/mmi-wire.md)
+// MMI standard: avatar.thrift (wire-compatible with MOSIM; see docs/wire.md)
 
 namespace netstd MMIStandard
 namespace py MMIStandard.avatar
