@@ -102,7 +102,7 @@ public static class CliCommandLine
         {
             package, set, init, duration, dt, motionType, output,
         };
-        command.SetAction(parse => Simulate(parse, new SimulateOptions(
+        command.SetAction(parse => SimulateAsync(parse, new SimulateOptions(
             parse.GetValue(package)!,
             ParseProperties(parse.GetValue(set) ?? []),
             parse.GetValue(duration),
@@ -144,7 +144,7 @@ public static class CliCommandLine
         return properties;
     }
 
-    private static int Simulate(ParseResult parse, SimulateOptions options, string output)
+    private static async Task<int> SimulateAsync(ParseResult parse, SimulateOptions options, string output)
     {
         using var loggers = LoggerFactory.Create(builder => builder.SetMinimumLevel(LogLevel.Warning).AddSimpleConsole(o =>
         {
@@ -155,7 +155,7 @@ public static class CliCommandLine
         var watch = System.Diagnostics.Stopwatch.StartNew();
         try
         {
-            outcome = InProcessSimulator.Run(options, loggers.CreateLogger("mmi.simulate"));
+            outcome = await InProcessSimulator.RunAsync(options, loggers.CreateLogger("mmi.simulate")).ConfigureAwait(false);
         }
         catch (SimulationSetupException e)
         {
@@ -246,7 +246,7 @@ public static class CliCommandLine
         {
             path, format, noLoad, timeout,
         };
-        command.SetAction(parse =>
+        command.SetAction(async (parse, token) =>
         {
             var target = parse.GetValue(path)!;
             if (!File.Exists(target) && !Directory.Exists(target))
@@ -255,7 +255,7 @@ public static class CliCommandLine
                 return 1;
             }
 
-            var problems = ValidateCommand.Validate(target, new ValidationOptions(!parse.GetValue(noLoad), TimeSpan.FromSeconds(parse.GetValue(timeout))));
+            var problems = await ValidateCommand.ValidateAsync(target, new ValidationOptions(!parse.GetValue(noLoad), TimeSpan.FromSeconds(parse.GetValue(timeout)))).ConfigureAwait(false);
             Out(parse).Write(parse.GetValue(format) == "json" ? PackageValidation.RenderJson(problems, target) : PackageValidation.RenderText(problems, target));
             return problems.Count(p => p.Severity == ManifestSeverity.Error);
         });
@@ -273,7 +273,7 @@ public static class CliCommandLine
         {
             folder, output, force, noLoad, timeout,
         };
-        command.SetAction(parse => PackCommand.Run(
+        command.SetAction(parse => PackCommand.RunAsync(
             parse.GetValue(folder)!,
             parse.GetValue(output),
             parse.GetValue(force),

@@ -1,5 +1,6 @@
 using System.Reflection;
 using MMIHosting.Inspection;
+using MMIHosting.Instances;
 using MMIHosting.Loading;
 using MMICoSimulation.Recording;
 using MMICSharp.Common;
@@ -17,7 +18,7 @@ namespace MMICli.Commands;
 /// <param name="InitializeProperties">The properties passed to <c>Initialize</c> (<c>--init</c>); none when null.</param>
 internal sealed record SimulateOptions(string Package, IReadOnlyDictionary<string, string> Properties, double Duration, double Dt, string? MotionType = null, IReadOnlyDictionary<string, string>? InitializeProperties = null);
 
-/// <summary>The result of <see cref="InProcessSimulator.Run"/>: the recording always, the error when it failed part-way.</summary>
+/// <summary>The result of <see cref="InProcessSimulator.RunAsync"/>: the recording always, the error when it failed part-way.</summary>
 internal sealed record SimulationOutcome(MotionRecording Recording, MMUDescription Mmu, bool Ended, string? Error);
 
 /// <summary>Thrown when <c>mmi simulate</c> cannot start: no such package, no MMU that fits, a broken package.</summary>
@@ -34,7 +35,7 @@ internal static class InProcessSimulator
 
     public const string InstructionId = "simulate";
 
-    public static SimulationOutcome Run(SimulateOptions options, ILogger logger)
+    public static async Task<SimulationOutcome> RunAsync(SimulateOptions options, ILogger logger)
     {
         if (!(options.Dt > 0) || !(options.Duration > 0))
         {
@@ -46,22 +47,23 @@ internal static class InProcessSimulator
         {
             var root = InProcessMmu.CatalogRoot(options.Package, work)
                 ?? throw new SimulationSetupException($"{options.Package} is neither an MMU package (folder or .zip) nor a folder of packages.");
-            using var catalog = new MmuCatalog([root], Path.Combine(work, "loaded"), logger);
-            catalog.Rescan();
-            var mmu = Select(catalog, options);
+            var catalog = InProcessMmu.LoadCatalog(root, work, logger);
+            LoadedMmu mmu;
             try
             {
-                return Step(mmu, options);
+                mmu = Select(catalog, options);
             }
-            finally
+            catch
             {
-                // Unloads the MMU's context and removes its private copy.
-                mmu.Retire();
+                catalog.Dispose();
+                throw;
             }
+
+            return await StepAsync(catalog, mmu, work, options).ConfigureAwait(false);
         }
         finally
         {
-            LoadedMmu.TryDelete(work);
+            InProcessMmu.Cleanup(work);
         }
     }
 
@@ -82,7 +84,7 @@ internal static class InProcessSimulator
         };
     }
 
-    private static SimulationOutcome Step(LoadedMmu mmu, SimulateOptions options)
+    private static async Task<SimulationOutcome> StepAsync(MmuCatalog catalog, LoadedMmu mmu, string work, SimulateOptions options)
     {
         var description = mmu.Description;
         var avatar = DefaultAvatar.Create(AvatarId);
@@ -92,21 +94,22 @@ internal static class InProcessSimulator
         // failed Initialize leaves a recording the exporters can write.
         var posture = InProcessMmu.ZeroPosture(avatar);
         recording.Frames.Add(InProcessMmu.Copy(posture));
-        IMotionModelUnitDev unit;
-        try
+
+        // No budgets: simulate waits for the MMU as long as it takes, on this thread.
+        var unlimited = new MmuInstanceOptions { StepBudget = Timeout.InfiniteTimeSpan, CallBudget = Timeout.InfiniteTimeSpan };
+        var (running, creation) = await InProcessMmu.CreateAsync(catalog, mmu, work, unlimited, AvatarId).ConfigureAwait(false);
+        if (running is null)
         {
-            unit = mmu.CreateInstance();
-        }
-        catch (TargetInvocationException e) when (e.InnerException is { } inner)
-        {
-            throw new SimulationSetupException($"Creating {description.ID} failed: {inner.GetType().Name}: {inner.Message}");
+            mmu.Retire();
+            catalog.Dispose();
+            throw new SimulationSetupException($"Creating {description.ID} failed: {creation.Error}");
         }
 
-        try
+        await using (running.ConfigureAwait(false))
         {
-            InProcessMmu.SetUpAsTheAdapterDoes(unit, description, avatar);
+            var instance = running.Instance;
             var initialize = (options.InitializeProperties ?? new Dictionary<string, string>()).ToDictionary(p => p.Key, p => p.Value, StringComparer.Ordinal);
-            if (Refused(unit.Initialize(avatar, initialize), "Initialize") is { } initError)
+            if (Refused(await instance.InitializeAsync(avatar, initialize).ConfigureAwait(false), description, "Initialize") is { } initError)
             {
                 return new SimulationOutcome(recording, description, false, initError);
             }
@@ -115,7 +118,8 @@ internal static class InProcessSimulator
             {
                 Properties = options.Properties.ToDictionary(p => p.Key, p => p.Value, StringComparer.Ordinal),
             };
-            if (Refused(unit.AssignInstruction(instruction, InProcessMmu.State(posture)), "AssignInstruction") is { } assignError)
+            var assignState = InProcessMmu.State(posture);
+            if (Refused(await instance.InvokeAsync("AssignInstruction", unit => unit.AssignInstruction(instruction, assignState)).ConfigureAwait(false), description, "AssignInstruction") is { } assignError)
             {
                 return new SimulationOutcome(recording, description, false, assignError);
             }
@@ -124,26 +128,23 @@ internal static class InProcessSimulator
             var steps = (int)Math.Ceiling(Math.Round(options.Duration / options.Dt, 9));
             for (var frame = 1; frame <= steps; frame++)
             {
-                MSimulationResult result;
-                try
+                var state = InProcessMmu.State(posture);
+                var stepped = await instance.InvokeAsync("DoStep", unit => unit.DoStep(options.Dt, state)).ConfigureAwait(false);
+                if (stepped.Status == CallStatus.Threw)
                 {
-                    result = unit.DoStep(options.Dt, InProcessMmu.State(posture));
-                }
-                catch (Exception e) when (e is not OutOfMemoryException)
-                {
-                    return new SimulationOutcome(recording, description, false, $"DoStep {frame} threw {e.GetType().Name}: {e.Message}");
+                    return new SimulationOutcome(recording, description, false, $"DoStep {frame} threw {stepped.Error!.GetType().Name}: {stepped.Error.Message}");
                 }
 
-                if (result?.Posture is null)
+                if (stepped.Value?.Posture is null)
                 {
                     return new SimulationOutcome(recording, description, false, $"DoStep {frame} returned no posture.");
                 }
 
                 // Copied because over Thrift the co-simulator gets its own objects; an MMU that reuses its result object must not change the recording.
-                posture = InProcessMmu.Copy(result.Posture);
+                posture = InProcessMmu.Copy(stepped.Value.Posture);
                 recording.Frames.Add(posture);
                 var ended = false;
-                foreach (var simulationEvent in result.Events ?? [])
+                foreach (var simulationEvent in stepped.Value.Events ?? [])
                 {
                     recording.Events.Add(new RecordedEvent(frame, frame * options.Dt, AvatarId, simulationEvent.Reference ?? InstructionId, description.ID, simulationEvent.Type ?? "", simulationEvent.Name ?? ""));
                     ended |= simulationEvent.Type == mmiConstants.MSimulationEvent_End && (simulationEvent.Reference ?? InstructionId) == InstructionId;
@@ -157,26 +158,13 @@ internal static class InProcessSimulator
 
             return new SimulationOutcome(recording, description, false, null);
         }
-        catch (Exception e) when (e is not OutOfMemoryException and not SimulationSetupException)
-        {
-            // MMU code threw (Initialize, AssignInstruction or a setter); what was recorded so far is kept.
-            return new SimulationOutcome(recording, description, false, $"{description.ID} threw {e.GetType().Name}: {e.Message}");
-        }
-        finally
-        {
-            try
-            {
-                unit.Dispose([]);
-            }
-            catch (Exception e) when (e is not OutOfMemoryException)
-            {
-                // An MMU that fails to clean up does not change what it produced.
-            }
-
-            mmu.Release();
-        }
     }
 
-    private static string? Refused(MBoolResponse? response, string call) =>
-        response is { Successful: true } ? null : $"{call} failed: {string.Join(" ", response?.LogData ?? [])}";
+    private static string? Refused(CallOutcome<MBoolResponse> outcome, MMUDescription description, string call) => outcome.Status switch
+    {
+        CallStatus.Completed when outcome.Value is { Successful: true } => null,
+        CallStatus.Completed => $"{call} failed: {string.Join(" ", outcome.Value?.LogData ?? [])}",
+        CallStatus.Threw => $"{description.ID} threw {outcome.Error!.GetType().Name} in {call}: {outcome.Error.Message}",
+        _ => $"{call} of {description.ID} did not complete ({outcome.Status}).",
+    };
 }

@@ -14,7 +14,7 @@ namespace MMICli.Commands;
 internal static class PackCommand
 {
     /// <returns>The number of errors (0 when the zip was written); 1 when the zip may not or cannot be written.</returns>
-    public static int Run(string folder, string? output, bool force, ValidationOptions options, TextWriter console, TextWriter error)
+    public static async Task<int> RunAsync(string folder, string? output, bool force, ValidationOptions options, TextWriter console, TextWriter error)
     {
         if (!Directory.Exists(folder))
         {
@@ -24,7 +24,7 @@ internal static class PackCommand
             return 1;
         }
 
-        var problems = ValidateCommand.Validate(folder, options);
+        var problems = await ValidateCommand.ValidateAsync(folder, options).ConfigureAwait(false);
         var errors = problems.Count(p => p.Severity == ManifestSeverity.Error);
         if (problems.Count > 0)
         {

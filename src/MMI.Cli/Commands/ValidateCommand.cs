@@ -20,9 +20,9 @@ internal sealed record ValidationOptions(bool Load, TimeSpan Timeout)
 /// </summary>
 internal static class ValidateCommand
 {
-    public static IReadOnlyList<ValidationProblem> Validate(string path) => Validate(path, ValidationOptions.Default);
+    public static Task<IReadOnlyList<ValidationProblem>> ValidateAsync(string path) => ValidateAsync(path, ValidationOptions.Default);
 
-    public static IReadOnlyList<ValidationProblem> Validate(string path, ValidationOptions options)
+    public static async Task<IReadOnlyList<ValidationProblem>> ValidateAsync(string path, ValidationOptions options)
     {
         var problems = PackageValidation.Validate(path).ToList();
         var isPackage = Directory.Exists(path) || path.EndsWith(".zip", StringComparison.OrdinalIgnoreCase);
@@ -30,7 +30,7 @@ internal static class ValidateCommand
         // Loading a package with known errors would only repeat them in other words.
         if (isPackage && options.Load && !problems.Any(p => p.Severity == ManifestSeverity.Error))
         {
-            problems.AddRange(LoadTest.Run(path, options.Timeout));
+            problems.AddRange(await LoadTest.RunAsync(path, options.Timeout).ConfigureAwait(false));
         }
 
         return problems;

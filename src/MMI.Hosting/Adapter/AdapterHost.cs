@@ -87,7 +87,7 @@ public sealed class AdapterHost : IAsyncDisposable
         {
             Properties = new Dictionary<string, string> { ["MMU roots"] = string.Join(Path.PathSeparator, catalog.Roots), ["Version"] = AdapterInfo.Version },
         };
-        var service = new AdapterService(catalog, sessions, options, description, loggers.CreateLogger("MMIAdapterCSharp.Service"));
+        var service = new AdapterService(catalog, sessions, options, description, loggers);
         var server = new ThriftServer(new MMIAdapter.AsyncProcessor(service),
             new ThriftServerOptions { Address = bind, Port = options.Address.Port, MaxMessageSize = options.MaxMessageSize },
             loggers.CreateLogger("MMIAdapterCSharp.Connections"));
@@ -152,8 +152,9 @@ public sealed class AdapterHost : IAsyncDisposable
             await _registration.DisposeAsync().ConfigureAwait(false);
         }
 
-        await Server.StopAsync().ConfigureAwait(false);
-        await Service.CloseAllSessionsAsync().ConfigureAwait(false);
+        // Running calls finish (or are cancelled after the grace period) before the sessions they use are disposed.
+        await Server.StopAsync(Options.ShutdownGracePeriod).ConfigureAwait(false);
+        await Service.CloseAllSessionsAsync(Options.ShutdownGracePeriod).ConfigureAwait(false);
         Catalog.Dispose();
         foreach (var mmu in Catalog.Loaded)
         {

@@ -39,6 +39,12 @@ public sealed record AdapterOptions
     /// <summary>How often the registration is checked (and renewed when the register restarted). Defaults to 3 seconds.</summary>
     public TimeSpan RegisterCheckInterval { get; init; } = TimeSpan.FromSeconds(3);
 
+    /// <summary>
+    /// On shutdown, how long calls that are running may take to finish before they are cancelled and their connections
+    /// closed. Defaults to 5 seconds.
+    /// </summary>
+    public TimeSpan ShutdownGracePeriod { get; init; } = TimeSpan.FromSeconds(5);
+
     /// <summary>The adapter's name in its registration. Defaults to <c>MMIAdapterCSharp</c>.</summary>
     public string Name { get; init; } = "MMIAdapterCSharp";
 }

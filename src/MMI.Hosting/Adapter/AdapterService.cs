@@ -1,6 +1,6 @@
 using System.Diagnostics;
 using System.Globalization;
-using MMIHosting.Adapter;
+using MMIHosting.Instances;
 using MMIHosting.Loading;
 using MMIHosting.Sessions;
 using MMICSharp.Common;
@@ -23,18 +23,28 @@ internal sealed class AdapterService : MMIAdapter.IAsync
     private readonly AdapterOptions _options;
     private readonly ILogger _logger;
     private readonly DateTime _runningSince = DateTime.UtcNow;
-    private readonly MMIAdapter.Iface _selfSync;
+    private readonly MmuInstanceFactory _factory;
     private long _lastAccessTicks = DateTime.UtcNow.Ticks;
 
-    public AdapterService(MmuCatalog catalog, SessionRegistry sessions, AdapterOptions options, MAdapterDescription description, ILogger logger)
+    public AdapterService(MmuCatalog catalog, SessionRegistry sessions, AdapterOptions options, MAdapterDescription description, ILoggerFactory loggers)
     {
         _catalog = catalog;
         _sessions = sessions;
         _options = options;
-        _logger = logger;
+        _logger = loggers.CreateLogger("MMIAdapterCSharp.Service");
         Description = description;
-        _selfSync = new MMIAdapter.SyncFromAsync(this);
+        var register = _options.RegisterAddress;
+        _factory = new MmuInstanceFactory(new MmuInstanceOptions
+        {
+            StepBudget = options.StepBudget,
+            CallBudget = options.CallBudget,
+            ServiceAccess = register is null ? null : session => new ServiceAccess(register, session.ToString()),
+            AdapterEndpoint = new AdapterEndpoint { Instance = new MMIAdapter.SyncFromAsync(this), Description = description, MMIRegisterAddress = register },
+        }, loggers);
     }
+
+    /// <summary>How MMU calls ended other than normally (also in GetStatus).</summary>
+    public MmuCallStatistics Statistics => _factory.Statistics;
 
     /// <summary>The adapter's registration record (Addresses[0] is where it listens).</summary>
     public MAdapterDescription Description { get; }
@@ -43,7 +53,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
 
     public async Task<MBoolResponse> Initialize(MAvatarDescription avatarDescription, Dictionary<string, string> properties, string mmuID, string sessionID, CancellationToken cancellationToken = default)
     {
-        if (Resolve(sessionID, mmuID, out var scene, out var instance) is { } error)
+        if (Resolve(sessionID, mmuID, out _, out var instance) is { } error)
         {
             return Failure("Initialize", error);
         }
@@ -53,25 +63,17 @@ internal sealed class AdapterService : MMIAdapter.IAsync
             return Failure("Initialize", $"Initialize of MMU '{mmuID}' needs an avatar description; got none.");
         }
 
-        IntermediateSkeleton skeleton;
+        CallOutcome<MBoolResponse> outcome;
         try
         {
-            skeleton = new IntermediateSkeleton();
-            skeleton.InitializeAnthropometry(avatarDescription);
+            outcome = await instance!.InitializeAsync(avatarDescription, properties, cancellationToken).ConfigureAwait(false);
         }
-        catch (Exception e)
+        catch (ArgumentException e)
         {
-            return Failure("Initialize", $"The avatar description '{avatarDescription.AvatarID}' cannot be used to build a skeleton: {e.Message}");
+            return Failure("Initialize", e.Message);
         }
 
-        var outcome = await instance!.InvokeAsync("Initialize", unit =>
-        {
-            unit.SkeletonAccess = skeleton;
-            return unit.Initialize(avatarDescription, properties ?? []);
-        }, _options.CallBudget, scene!).ConfigureAwait(false);
-        var response = Respond("Initialize", instance, sessionID, outcome);
-        instance.IsInitialized = response.Successful;
-        return response;
+        return Respond("Initialize", instance, sessionID, outcome);
     }
 
     public async Task<MBoolResponse> AssignInstruction(MInstruction instruction, MSimulationState simulationState, string mmuID, string sessionID, CancellationToken cancellationToken = default)
@@ -91,7 +93,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
             return Failure("AssignInstruction", $"The instruction for MMU '{mmuID}' has no ID; events reference instructions by ID, so one is needed.");
         }
 
-        var outcome = await instance!.InvokeAsync("AssignInstruction", unit => unit.AssignInstruction(instruction, simulationState), _options.CallBudget, scene!).ConfigureAwait(false);
+        var outcome = await instance!.InvokeAsync("AssignInstruction", unit => unit.AssignInstruction(instruction, simulationState), cancellationToken).ConfigureAwait(false);
         var response = Respond("AssignInstruction", instance, sessionID, outcome);
         if (response.Successful)
         {
@@ -113,7 +115,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
             return FailedStep(simulationState, null, error);
         }
 
-        var outcome = await instance!.InvokeAsync("DoStep", unit => unit.DoStep(time, simulationState), _options.StepBudget, scene!).ConfigureAwait(false);
+        var outcome = await instance!.InvokeAsync("DoStep", unit => unit.DoStep(time, simulationState), cancellationToken).ConfigureAwait(false);
         switch (outcome.Status)
         {
             case CallStatus.Completed when outcome.Value is { Posture: not null } result:
@@ -133,7 +135,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
     public async Task<List<MConstraint>> GetBoundaryConstraints(MInstruction instruction, string mmuID, string sessionID, CancellationToken cancellationToken = default)
     {
         var (scene, instance) = ResolveOrRefuse(sessionID, mmuID);
-        var outcome = await instance.InvokeAsync("GetBoundaryConstraints", unit => unit.GetBoundaryConstraints(instruction), _options.CallBudget, scene).ConfigureAwait(false);
+        var outcome = await instance.InvokeAsync("GetBoundaryConstraints", unit => unit.GetBoundaryConstraints(instruction), cancellationToken).ConfigureAwait(false);
         return Unwrap("GetBoundaryConstraints", instance, sessionID, outcome) ?? [];
     }
 
@@ -149,7 +151,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
             return Failure("CheckPrerequisites", $"CheckPrerequisites for MMU '{mmuID}' got no instruction.");
         }
 
-        var outcome = await instance!.InvokeAsync("CheckPrerequisites", unit => unit.CheckPrerequisites(instruction), _options.CallBudget, scene!).ConfigureAwait(false);
+        var outcome = await instance!.InvokeAsync("CheckPrerequisites", unit => unit.CheckPrerequisites(instruction), cancellationToken).ConfigureAwait(false);
         return Respond("CheckPrerequisites", instance, sessionID, outcome);
     }
 
@@ -160,7 +162,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
             return Failure("Abort", error);
         }
 
-        var outcome = await instance!.InvokeAsync("Abort", unit => unit.Abort(instructionID), _options.CallBudget, scene!).ConfigureAwait(false);
+        var outcome = await instance!.InvokeAsync("Abort", unit => unit.Abort(instructionID), cancellationToken).ConfigureAwait(false);
         return Respond("Abort", instance, sessionID, outcome);
     }
 
@@ -171,8 +173,8 @@ internal sealed class AdapterService : MMIAdapter.IAsync
             return Failure("Dispose", error);
         }
 
-        var outcome = await instance!.InvokeAsync("Dispose", unit => unit.Dispose([]), _options.CallBudget, scene!).ConfigureAwait(false);
-        instance.IsInitialized = false;
+        var outcome = await instance!.InvokeAsync("Dispose", unit => unit.Dispose([]), cancellationToken).ConfigureAwait(false);
+        instance.ResetInitialized();
         return Respond("Dispose", instance, sessionID, outcome);
     }
 
@@ -184,14 +186,14 @@ internal sealed class AdapterService : MMIAdapter.IAsync
             throw new MmiCallRefusedException($"ExecuteFunction for MMU '{mmuID}' needs a function name; got none.");
         }
 
-        var outcome = await instance.InvokeAsync("ExecuteFunction", unit => unit.ExecuteFunction(name, parameters ?? []), _options.CallBudget, scene).ConfigureAwait(false);
+        var outcome = await instance.InvokeAsync("ExecuteFunction", unit => unit.ExecuteFunction(name, parameters ?? []), cancellationToken).ConfigureAwait(false);
         return Unwrap($"ExecuteFunction '{name}'", instance, sessionID, outcome) ?? [];
     }
 
     public async Task<byte[]> CreateCheckpoint(string mmuID, string sessionID, CancellationToken cancellationToken = default)
     {
         var (scene, instance) = ResolveOrRefuse(sessionID, mmuID);
-        var outcome = await instance.InvokeAsync("CreateCheckpoint", unit => unit.CreateCheckpoint(), _options.CallBudget, scene).ConfigureAwait(false);
+        var outcome = await instance.InvokeAsync("CreateCheckpoint", unit => unit.CreateCheckpoint(), cancellationToken).ConfigureAwait(false);
         return Unwrap("CreateCheckpoint", instance, sessionID, outcome)
             ?? throw new MmiCallRefusedException(Warn(instance, sessionID, "CreateCheckpoint returned no data."));
     }
@@ -208,7 +210,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
             return Failure("RestoreCheckpoint", $"RestoreCheckpoint for MMU '{mmuID}' got no checkpoint data.");
         }
 
-        var outcome = await instance!.InvokeAsync("RestoreCheckpoint", unit => unit.RestoreCheckpoint(checkpointData), _options.CallBudget, scene!).ConfigureAwait(false);
+        var outcome = await instance!.InvokeAsync("RestoreCheckpoint", unit => unit.RestoreCheckpoint(checkpointData), cancellationToken).ConfigureAwait(false);
         return Respond("RestoreCheckpoint", instance, sessionID, outcome);
     }
 
@@ -234,6 +236,12 @@ internal sealed class AdapterService : MMIAdapter.IAsync
         {
             status[$"{problem.Kind} {problem.PackagePath}"] = problem.Reason;
         }
+
+        var calls = _factory.Statistics;
+        status["Calls threw"] = calls.Threw.ToString(CultureInfo.InvariantCulture);
+        status["Calls timed out"] = calls.TimedOut.ToString(CultureInfo.InvariantCulture);
+        status["Calls busy"] = calls.Busy.ToString(CultureInfo.InvariantCulture);
+        status["Calls cancelled"] = calls.Cancelled.ToString(CultureInfo.InvariantCulture);
 
         Touch();
         return Task.FromResult(status);
@@ -267,13 +275,12 @@ internal sealed class AdapterService : MMIAdapter.IAsync
             return Failure("CloseSession", "CloseSession needs a session id; got an empty one.");
         }
 
-        var closed = _sessions.Close(id);
-        if (closed.Count == 0)
+        if (_sessions.Close(id) is not { } closed)
         {
             return Failure("CloseSession", UnknownSession(sessionID));
         }
 
-        await DisposeAvatarsAsync(closed, "closed").ConfigureAwait(false);
+        await CloseInstancesAsync(closed, null).ConfigureAwait(false);
         return new MBoolResponse(true, $"Closed session '{id}'.");
     }
 
@@ -291,7 +298,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
         }
 
         MBoolResponse? response = null;
-        if (!scene.TryWrite(_options.CallBudget, s => response = s.Apply(sceneUpdates)))
+        if (!scene.TryWrite(_options.CallBudget, s => response = s.Apply(sceneUpdates), cancellationToken))
         {
             return Task.FromResult(Failure("PushScene", $"The scene of session '{sessionID}' is in use by an MMU that has not returned for {Milliseconds(_options.CallBudget)} ms; the update was not applied."));
         }
@@ -308,7 +315,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
     public Task<List<MMUDescription>> GetMMus(string sessionID, CancellationToken cancellationToken = default)
     {
         var (_, avatar) = ResolveSessionOrRefuse(sessionID);
-        return Task.FromResult(avatar.Instances.Values.Select(i => i.Mmu.Description).OrderBy(d => d.ID, StringComparer.Ordinal).ToList());
+        return Task.FromResult(avatar.Instances.Select(i => i.Mmu.Description).OrderBy(d => d.ID, StringComparer.Ordinal).ToList());
     }
 
     public Task<MMUDescription> GetDescription(string mmuID, string sessionID, CancellationToken cancellationToken = default)
@@ -319,7 +326,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
         var match = loaded.FirstOrDefault(m => m.ID == mmuID) ?? loaded.FirstOrDefault(m => m.Description.Name == mmuID);
         if (match == null && SessionId.TryParse(sessionID, out var id) && _sessions.Find(id) is { } session)
         {
-            match = session.Avatar.Instances.Values.Select(i => i.Mmu).FirstOrDefault(m => m.ID == mmuID || m.Description.Name == mmuID);
+            match = session.Avatar.Instances.Select(i => i.Mmu).FirstOrDefault(m => m.ID == mmuID || m.Description.Name == mmuID);
         }
 
         return Task.FromResult(match?.Description
@@ -338,20 +345,23 @@ internal sealed class AdapterService : MMIAdapter.IAsync
         return Task.FromResult(scene.Read(s => s.GetSceneChanges()));
     }
 
-    public Task<Dictionary<string, string>> LoadMMUs(List<string> mmus, string sessionID, CancellationToken cancellationToken = default)
+    public async Task<Dictionary<string, string>> LoadMMUs(List<string> mmus, string sessionID, CancellationToken cancellationToken = default)
     {
         Touch();
-        if (!SessionId.TryParse(sessionID, out var id) || _sessions.FindScene(id) is not { } scene || _sessions.FindOrAddAvatar(id) is not { } avatar)
+        if (!SessionId.TryParse(sessionID, out var id) || _sessions.FindOrAddAvatar(id) is not var (scene, avatar))
         {
             throw new MmiCallRefusedException(UnknownSession(sessionID));
         }
 
         var loaded = new Dictionary<string, string>(StringComparer.Ordinal);
-        foreach (var mmuId in (mmus ?? []).Where(m => m != null).Distinct(StringComparer.Ordinal))
+        // One LoadMMUs per avatar at a time, waited for without holding a thread: a constructor that hangs holds up only
+        // its own avatar, and only for the call budget.
+        await avatar.LoadGate.WaitAsync(cancellationToken).ConfigureAwait(false);
+        try
         {
-            lock (avatar.LoadLock)
+            foreach (var mmuId in (mmus ?? []).Where(m => m != null).Distinct(StringComparer.Ordinal))
             {
-                if (avatar.Instances.TryGetValue(mmuId, out var existing))
+                if (avatar.TryGet(mmuId, out var existing))
                 {
                     loaded[mmuId] = existing.InstanceId;
                     continue;
@@ -363,49 +373,29 @@ internal sealed class AdapterService : MMIAdapter.IAsync
                     continue;
                 }
 
-                if (CreateInstance(mmu, scene, id) is { } instance)
+                var created = await _factory.CreateAsync(mmu, scene, id, cancellationToken).ConfigureAwait(false);
+                if (created.Instance is not { } instance)
                 {
-                    avatar.Instances[mmuId] = instance;
-                    loaded[mmuId] = instance.InstanceId;
+                    _logger.LogError("LoadMMUs {Session}: {Message}", id, created.Error);
+                    continue;
                 }
+
+                if (!avatar.TryAdd(mmuId, instance))
+                {
+                    // The session was closed while the MMU was being created: nobody may keep the instance.
+                    await instance.CloseAsync().ConfigureAwait(false);
+                    throw new MmiCallRefusedException($"Session '{sessionID}' was closed while its MMUs were being loaded.");
+                }
+
+                loaded[mmuId] = instance.InstanceId;
             }
         }
-
-        return Task.FromResult(loaded);
-    }
-
-    private MmuInstance? CreateInstance(LoadedMmu mmu, SceneSession scene, SessionId id)
-    {
-        IMotionModelUnitDev unit;
-        try
+        finally
         {
-            unit = mmu.CreateInstance();
-        }
-        catch (Exception e)
-        {
-            var inner = e is System.Reflection.TargetInvocationException { InnerException: { } cause } ? cause : e;
-            _logger.LogError("LoadMMUs {Session}: creating MMU '{MmuId}' failed: {Type}: {Message}", id, mmu.ID, inner.GetType().Name, inner.Message);
-            return null;
+            avatar.LoadGate.Release();
         }
 
-        try
-        {
-            unit.ID = mmu.Description.ID;
-            unit.Name = mmu.Description.Name;
-            unit.SceneAccess = scene.Scene;
-            unit.SkeletonAccess = new IntermediateSkeleton();
-            unit.ServiceAccess = _options.RegisterAddress is { } register ? new ServiceAccess(register, id.ToString()) : ServiceAccessUnavailable.Instance;
-            unit.AdapterEndpoint = new AdapterEndpoint { Instance = _selfSync, Description = Description, MMIRegisterAddress = _options.RegisterAddress };
-        }
-        catch (Exception e)
-        {
-            // Property setters are MMU code too.
-            _logger.LogError("LoadMMUs {Session}: setting up MMU '{MmuId}' failed: {Type}: {Message}", id, mmu.ID, e.GetType().Name, e.Message);
-            mmu.Release();
-            return null;
-        }
-
-        return new MmuInstance(mmu, unit, Guid.NewGuid().ToString());
+        return loaded;
     }
 
     // ---------------------------------------------------------------- session lifetime
@@ -414,42 +404,22 @@ internal sealed class AdapterService : MMIAdapter.IAsync
     public async Task<int> CloseIdleSessionsAsync()
     {
         var idle = _sessions.RemoveIdle(_options.SessionTimeout);
-        foreach (var scene in idle)
+        foreach (var (scene, instances) in idle)
         {
-            _logger.LogInformation("Closed scene '{Scene}' ({Avatars} avatars): idle for more than {Timeout}.", scene.SceneId, scene.Avatars.Count, _options.SessionTimeout);
-            await DisposeAvatarsAsync(scene.Avatars.Values.ToArray(), "idle").ConfigureAwait(false);
+            _logger.LogInformation("Closed scene '{Scene}' ({Instances} MMU instances): idle for more than {Timeout}.", scene.SceneId, instances.Count, _options.SessionTimeout);
+            await CloseInstancesAsync(instances, null).ConfigureAwait(false);
         }
 
         return idle.Count;
     }
 
-    /// <summary>Closes every session (shutdown).</summary>
-    public async Task CloseAllSessionsAsync()
-    {
-        foreach (var scene in _sessions.RemoveAll())
-        {
-            await DisposeAvatarsAsync(scene.Avatars.Values.ToArray(), "shutdown").ConfigureAwait(false);
-        }
-    }
+    /// <summary>Closes every session (shutdown); an MMU still running gets <paramref name="budget"/> to return before it is left behind.</summary>
+    public Task CloseAllSessionsAsync(TimeSpan? budget = null) => CloseInstancesAsync(_sessions.RemoveAll(), budget);
 
-    private async Task DisposeAvatarsAsync(IEnumerable<AvatarSession> avatars, string why)
+    private static async Task CloseInstancesAsync(IReadOnlyList<MmuInstance> instances, TimeSpan? budget)
     {
-        foreach (var (avatar, instance) in avatars.SelectMany(a => a.Instances.Values.Select(i => (a, i))))
-        {
-            // The MMU gets its Dispose; whatever it does, the instance is given back so a retired package can unload.
-            var outcome = await instance.InvokeAsync("Dispose", unit =>
-            {
-                var response = unit.Dispose([]);
-                (unit.ServiceAccess as IDisposable)?.Dispose();
-                return response;
-            }, _options.CallBudget, avatar.Scene).ConfigureAwait(false);
-            if (outcome.Status != CallStatus.Completed)
-            {
-                _logger.LogWarning("Disposing MMU '{MmuId}' ({Why}) did not complete: {Status} {Message}", instance.MmuId, why, outcome.Status, outcome.Error?.Message);
-            }
-
-            instance.Release();
-        }
+        // The MMUs get their Dispose in parallel; whatever each does, its instance is given back.
+        await Task.WhenAll(instances.Select(i => i.CloseAsync(budget))).ConfigureAwait(false);
     }
 
     // ---------------------------------------------------------------- helpers
@@ -467,9 +437,9 @@ internal sealed class AdapterService : MMIAdapter.IAsync
         }
 
         scene = session.Scene;
-        if (string.IsNullOrEmpty(mmuID) || !session.Avatar.Instances.TryGetValue(mmuID, out instance))
+        if (string.IsNullOrEmpty(mmuID) || !session.Avatar.TryGet(mmuID, out instance))
         {
-            var loaded = session.Avatar.Instances.Keys.Order(StringComparer.Ordinal).ToArray();
+            var loaded = session.Avatar.MmuIds.Order(StringComparer.Ordinal).ToArray();
             return $"MMU '{mmuID}' is not loaded in session '{sessionID}' (loaded: {(loaded.Length == 0 ? "none" : string.Join(", ", loaded))}); call LoadMMUs first.";
         }
 
@@ -552,6 +522,8 @@ internal sealed class AdapterService : MMIAdapter.IAsync
             CallStatus.Threw => $"MMU '{instance.MmuId}' threw {outcome.Error!.GetType().Name} in {method}: {outcome.Error.Message}",
             CallStatus.TimedOut => $"MMU '{instance.MmuId}' did not return from {method} within its budget of {Milliseconds(budget)} ms; the call was answered without its result and the MMU refuses calls until it returns.",
             CallStatus.Busy => $"MMU '{instance.MmuId}' is still running {outcome.BusyWith}, which exceeded its budget; {method} was not started.",
+            CallStatus.Cancelled => $"{method} of MMU '{instance.MmuId}' was cancelled: the caller hung up or the adapter is stopping.",
+            CallStatus.Disposed => $"MMU '{instance.MmuId}' of session '{sessionID}' was disposed (its session closed); {method} was not started.",
             _ => $"{method} of MMU '{instance.MmuId}' failed.",
         };
         _logger.LogWarning("Session {Session}: {Message}", sessionID, message);

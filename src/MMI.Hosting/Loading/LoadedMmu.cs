@@ -10,7 +10,7 @@ namespace MMIHosting.Loading;
 /// instances sessions hold. A retired package (replaced or removed on disk) unloads its context once the last instance
 /// is released.
 /// </summary>
-internal sealed class LoadedMmu
+public sealed class LoadedMmu
 {
     private readonly object _lock = new();
     private MmuLoadContext? _context;
@@ -18,7 +18,7 @@ internal sealed class LoadedMmu
     private int _instances;
     private bool _retired;
 
-    public LoadedMmu(MMUDescription description, string packagePath, string loadedFrom, MmuLoadContext context, Type unitType)
+    internal LoadedMmu(MMUDescription description, string packagePath, string loadedFrom, MmuLoadContext context, Type unitType)
     {
         Description = description;
         PackagePath = packagePath;
@@ -40,8 +40,10 @@ internal sealed class LoadedMmu
     /// <summary>Lets tests and diagnostics see when the collectible context has really been collected.</summary>
     public WeakReference ContextReference { get; }
 
+    /// <summary>The MMU's ID.</summary>
     public string ID => Description.ID;
 
+    /// <summary>How many instances sessions hold.</summary>
     public int InstanceCount
     {
         get
@@ -53,6 +55,7 @@ internal sealed class LoadedMmu
         }
     }
 
+    /// <summary>Whether the package was replaced or removed (no new instances).</summary>
     public bool IsRetired
     {
         get
@@ -64,6 +67,7 @@ internal sealed class LoadedMmu
         }
     }
 
+    /// <summary>Whether the package's load context was unloaded.</summary>
     public bool IsUnloaded
     {
         get
@@ -78,7 +82,7 @@ internal sealed class LoadedMmu
     /// <summary>Creates an instance of the MMU class; the caller must <see cref="Release"/> it when its session ends.</summary>
     /// <exception cref="InvalidOperationException">The package was unloaded.</exception>
     /// <exception cref="TargetInvocationException">The MMU's constructor threw.</exception>
-    public IMotionModelUnitDev CreateInstance()
+    internal IMotionModelUnitDev CreateInstance()
     {
         Type type;
         lock (_lock)
@@ -99,7 +103,7 @@ internal sealed class LoadedMmu
     }
 
     /// <summary>Gives back one instance; unloads the context if the package is retired and this was the last one.</summary>
-    public void Release()
+    internal void Release()
     {
         lock (_lock)
         {

@@ -16,9 +16,13 @@ namespace MMIHosting.Loading;
 /// the MMU roots, each in its own collectible load context. Broken packages are reported and skipped; the others
 /// load regardless. <see cref="Rescan"/> picks up added, replaced and removed packages while the adapter runs.
 /// </summary>
-internal sealed class MmuCatalog : IDisposable
+public sealed class MmuCatalog : IDisposable
 {
+    /// <summary>How long the constructor probe at load time waits by default.</summary>
+    public static readonly TimeSpan DefaultProbeBudget = TimeSpan.FromSeconds(10);
+
     private readonly IReadOnlyList<string> _roots;
+    private readonly TimeSpan _probeBudget;
     private readonly string _shadowRoot;
     private readonly ILogger _logger;
     private readonly object _scanLock = new();
@@ -31,8 +35,15 @@ internal sealed class MmuCatalog : IDisposable
     private int _shadowCounter;
     private bool _disposed;
 
-    public MmuCatalog(IEnumerable<string> roots, string shadowRoot, ILogger logger)
+    /// <summary>Creates the catalog; <see cref="Rescan"/> loads the packages.</summary>
+    /// <param name="roots">Folders whose subfolders and zips are MMU packages (or that are a package themselves).</param>
+    /// <param name="shadowRoot">A private folder the packages are copied to before they are loaded, so the originals can be replaced at any time.</param>
+    /// <param name="logger">Where loading problems are logged.</param>
+    /// <param name="probeBudget">How long the constructor may take when a package is loaded; <see cref="DefaultProbeBudget"/> when null.</param>
+    public MmuCatalog(IEnumerable<string> roots, string shadowRoot, ILogger logger, TimeSpan? probeBudget = null)
     {
+        ArgumentNullException.ThrowIfNull(roots);
+        _probeBudget = probeBudget ?? DefaultProbeBudget;
         _roots = roots.Select(Path.GetFullPath).Distinct(StringComparer.Ordinal).ToArray();
         _shadowRoot = shadowRoot;
         _logger = logger;
@@ -51,6 +62,8 @@ internal sealed class MmuCatalog : IDisposable
     public event Action? Changed;
 
     /// <summary>The loaded MMU with this description ID, or null.</summary>
+    /// <param name="id">The MMU ID.</param>
+    /// <returns>The package, or null.</returns>
     public LoadedMmu? FindById(string id) => Loaded.FirstOrDefault(m => string.Equals(m.ID, id, StringComparison.Ordinal));
 
     /// <summary>Looks at every root and loads, replaces and retires packages to match the disk.</summary>
@@ -104,6 +117,8 @@ internal sealed class MmuCatalog : IDisposable
     }
 
     /// <summary>Rescans when a root changes (file system events, debounced) and every <paramref name="pollInterval"/> as a safety net.</summary>
+    /// <param name="pollInterval">How often to rescan anyway; zero turns polling off.</param>
+    /// <param name="debounce">How long to wait after the last file-system event.</param>
     public void StartWatching(TimeSpan pollInterval, TimeSpan debounce)
     {
         _debounce = new Timer(_ => SafeRescan(), null, Timeout.Infinite, Timeout.Infinite);
@@ -210,7 +225,7 @@ internal sealed class MmuCatalog : IDisposable
         }
         catch (Exception e) when (e is MmuPackageException or ManifestException)
         {
-            return Broken(path, fingerprint, e.Message);
+            return Broken(path, fingerprint, PackageProblemCode.InvalidPackage, e.Message);
         }
 
         var description = package.Description;
@@ -218,7 +233,7 @@ internal sealed class MmuCatalog : IDisposable
         {
             var reason = $"Language '{description.Language}' is not served by the C# adapter.";
             _logger.LogInformation("Skipped MMU package {Path}: {Reason}", path, reason);
-            return new CandidateState(fingerprint, null, new PackageProblem(path, PackageProblemKind.Skipped, reason));
+            return new CandidateState(fingerprint, null, new PackageProblem(path, PackageProblemKind.Skipped, PackageProblemCode.LanguageNotServed, reason));
         }
 
         foreach (var warning in package.Validation.Warnings)
@@ -235,7 +250,7 @@ internal sealed class MmuCatalog : IDisposable
             context = new MmuLoadContext($"MMU {description.ID} ({path})", assemblyPath);
             var assembly = context.LoadFromAssemblyPath(assemblyPath);
             var type = FindUnitType(assembly, description);
-            ProbeConstructor(type);
+            ProbeConstructor(type, _probeBudget);
             var mmu = new LoadedMmu(description, path, shadow, context, type);
             _logger.LogInformation("Loaded MMU {Name} ({Id}, {MotionType}) from {Path}.", description.Name, description.ID, description.MotionType, path);
             return new CandidateState(fingerprint, mmu, null);
@@ -244,23 +259,26 @@ internal sealed class MmuCatalog : IDisposable
         {
             context?.Unload();
             LoadedMmu.TryDelete(shadow);
-            return Broken(path, fingerprint, Describe(e));
+            var (code, reason) = Describe(e);
+            return Broken(path, fingerprint, code, reason);
         }
     }
 
-    private CandidateState Broken(string path, string fingerprint, string reason)
+    private CandidateState Broken(string path, string fingerprint, PackageProblemCode code, string reason)
     {
         _logger.LogError("MMU package {Path} is broken and not served: {Reason}", path, reason);
-        return new CandidateState(fingerprint, null, new PackageProblem(path, PackageProblemKind.Broken, reason));
+        return new CandidateState(fingerprint, null, new PackageProblem(path, PackageProblemKind.Broken, code, reason));
     }
 
-    private static string Describe(Exception e) => e switch
+    private static (PackageProblemCode Code, string Reason) Describe(Exception e) => e switch
     {
-        TargetInvocationException { InnerException: { } inner } => $"the MMU's constructor threw {inner.GetType().Name}: {inner.Message}",
-        ReflectionTypeLoadException types => "a dependency cannot be loaded: " + string.Join("; ", types.LoaderExceptions.Where(x => x != null).Select(x => x!.Message).Distinct()),
-        FileNotFoundException missing => $"a file cannot be found: {missing.FileName ?? missing.Message}",
-        BadImageFormatException bad => $"'{bad.FileName}' is not a .NET assembly ({bad.Message})",
-        _ => e.Message,
+        UnloadableMmuException unloadable => (unloadable.Code, unloadable.Message),
+        TargetInvocationException { InnerException: { } inner } => (PackageProblemCode.ConstructorFailed, $"the MMU's constructor threw {inner.GetType().Name}: {inner.Message}"),
+        ReflectionTypeLoadException types => (PackageProblemCode.DependencyMissing, "a dependency cannot be loaded: " + string.Join("; ", types.LoaderExceptions.Where(x => x != null).Select(x => x!.Message).Distinct())),
+        FileNotFoundException missing => (PackageProblemCode.DependencyMissing, $"a file cannot be found: {missing.FileName ?? missing.Message}"),
+        FileLoadException load => (PackageProblemCode.DependencyMissing, $"a file cannot be loaded: {load.FileName ?? load.Message} ({load.Message})"),
+        BadImageFormatException bad => (PackageProblemCode.DependencyMissing, $"'{bad.FileName}' is not a .NET assembly ({bad.Message})"),
+        _ => (PackageProblemCode.LoadFailed, e.Message),
     };
 
     private static Type FindUnitType(Assembly assembly, MMUDescription description)
@@ -270,20 +288,20 @@ internal sealed class MmuCatalog : IDisposable
         if (attributed.Length > 1)
         {
             var named = attributed.Where(t => t.GetCustomAttribute<MMUDescriptionAttribute>()!.Name == description.Name).ToArray();
-            attributed = named.Length == 1 ? named : throw new InvalidOperationException(
+            attributed = named.Length == 1 ? named : throw new UnloadableMmuException(PackageProblemCode.SeveralMmuClasses,
                 $"{assembly.GetName().Name} has several classes with [MMUDescription] ({string.Join(", ", attributed.Select(t => t.FullName))}) and not exactly one named '{description.Name}'.");
         }
 
         var candidates = attributed.Length == 1 ? attributed : types.Where(t => typeof(IMotionModelUnitDev).IsAssignableFrom(t)).ToArray();
         if (candidates.Length == 0)
         {
-            throw new InvalidOperationException(
+            throw new UnloadableMmuException(PackageProblemCode.NoMmuClass,
                 $"{assembly.GetName().Name} has no MMU class: none carries [MMUDescription] and none implements IMotionModelUnitDev (usually by deriving from MMUBase).");
         }
 
         if (candidates.Length > 1)
         {
-            throw new InvalidOperationException(
+            throw new UnloadableMmuException(PackageProblemCode.SeveralMmuClasses,
                 $"{assembly.GetName().Name} has several MMU classes ({string.Join(", ", candidates.Select(t => t.FullName))}); mark the one to serve with [MMUDescription].");
         }
 
@@ -291,24 +309,36 @@ internal sealed class MmuCatalog : IDisposable
         if (!typeof(IMotionModelUnitDev).IsAssignableFrom(type))
         {
             var bundled = type.GetInterfaces().Any(i => i.FullName == typeof(IMotionModelUnitDev).FullName);
-            throw new InvalidOperationException(bundled
+            throw new UnloadableMmuException(PackageProblemCode.NotAnMmu, bundled
                 ? $"{type.FullName} implements a different copy of IMotionModelUnitDev than the adapter's; the package must not carry its own MMICSharp."
                 : $"{type.FullName} carries [MMUDescription] but does not implement IMotionModelUnitDev (derive it from MMUBase).");
         }
 
         if (type.GetConstructor(Type.EmptyTypes) == null)
         {
-            throw new InvalidOperationException($"{type.FullName} has no public parameterless constructor, so the adapter cannot create it.");
+            throw new UnloadableMmuException(PackageProblemCode.NoConstructor, $"{type.FullName} has no public parameterless constructor, so the adapter cannot create it.");
         }
 
         return type;
     }
 
-    private static void ProbeConstructor(Type type)
+    private static void ProbeConstructor(Type type, TimeSpan budget)
     {
-        // A constructor that throws would fail every session later; finding out now reports the package as broken.
-        var probe = Activator.CreateInstance(type);
-        (probe as IDisposable)?.Dispose();
+        // A constructor that throws would fail every session later; finding out now reports the package as broken. It runs
+        // under a budget like every other MMU call, so a constructor that hangs cannot hold up the scan.
+        var probe = Task.Run(() => (Activator.CreateInstance(type) as IDisposable)?.Dispose());
+        try
+        {
+            if (!probe.Wait(budget))
+            {
+                throw new UnloadableMmuException(PackageProblemCode.ConstructorTimedOut,
+                    $"the MMU's constructor did not return within {budget.TotalSeconds:0.###} s when the package was loaded.");
+            }
+        }
+        catch (AggregateException e) when (e.InnerException is { } inner)
+        {
+            System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(inner).Throw();
+        }
     }
 
     private bool ResolveDuplicateIds(Dictionary<string, CandidateState> states)
@@ -322,7 +352,7 @@ internal sealed class MmuCatalog : IDisposable
                 duplicate.Value.Mmu!.Retire();
                 var reason = $"its ID '{group.Key}' is already served by {keep.Key}.";
                 _logger.LogError("MMU package {Path} is broken and not served: {Reason}", duplicate.Key, reason);
-                states[duplicate.Key] = duplicate.Value with { Mmu = null, Problem = new PackageProblem(duplicate.Key, PackageProblemKind.Broken, reason) };
+                states[duplicate.Key] = duplicate.Value with { Mmu = null, Problem = new PackageProblem(duplicate.Key, PackageProblemKind.Broken, PackageProblemCode.DuplicateId, reason) };
                 changed = true;
             }
         }
@@ -343,6 +373,7 @@ internal sealed class MmuCatalog : IDisposable
         return safe.Length == 0 ? "mmu" : safe;
     }
 
+    /// <summary>Stops watching the roots; loaded packages stay loaded until retired.</summary>
     public void Dispose()
     {
         lock (_scanLock)
@@ -359,4 +390,10 @@ internal sealed class MmuCatalog : IDisposable
     }
 
     private sealed record CandidateState(string Fingerprint, LoadedMmu? Mmu, PackageProblem? Problem);
+
+    /// <summary>The MMU assembly is not one the adapter can serve; carries the code for the catalog's problem list.</summary>
+    private sealed class UnloadableMmuException(PackageProblemCode code, string message) : Exception(message)
+    {
+        public PackageProblemCode Code { get; } = code;
+    }
 }

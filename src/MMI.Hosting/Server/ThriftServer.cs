@@ -29,6 +29,12 @@ public sealed record ThriftServerOptions
 
     /// <summary>Most connections served at once; further ones are closed at once and logged. Defaults to 4096.</summary>
     public int MaxConnections { get; init; } = 4096;
+
+    /// <summary>
+    /// A call still running after this long has its connection checked for a client that hung up (a closed socket),
+    /// every such interval; the call's cancellation token then fires. Defaults to 100 ms.
+    /// </summary>
+    public TimeSpan HangUpCheckInterval { get; init; } = TimeSpan.FromMilliseconds(100);
 }
 
 /// <summary>
@@ -37,9 +43,14 @@ public sealed record ThriftServerOptions
 /// are served in parallel without a fixed pool.
 /// </summary>
 /// <remarks>
-/// A connection that sends bytes which are not a valid message is closed and logged; the server and every other
+/// <para>A connection that sends bytes which are not a valid message is closed and logged; the server and every other
 /// connection go on. A handler may refuse a call with <see cref="MmiCallRefusedException"/>, which the client receives
-/// as a <see cref="TApplicationException"/> with that message.
+/// as a <see cref="TApplicationException"/> with that message.</para>
+/// <para>Every call gets a cancellation token that fires when its client hangs up while the call runs (the server
+/// checks the sockets of long calls) or when the server is stopped and the grace period is over.</para>
+/// <para><see cref="StopAsync(TimeSpan)"/> stops accepting, closes the idle connections, lets running calls finish and
+/// reply within the grace period, then cancels what is left and waits until every connection loop has ended, so the
+/// host can dispose what the calls used.</para>
 /// </remarks>
 public sealed class ThriftServer : IAsyncDisposable
 {
@@ -47,11 +58,13 @@ public sealed class ThriftServer : IAsyncDisposable
     private readonly ThriftServerOptions _options;
     private readonly ILogger _logger;
     private readonly CancellationTokenSource _stopping = new();
-    private readonly HashSet<TcpClient> _connections = [];
+    private readonly Dictionary<TcpClient, Connection> _connections = [];
     private readonly object _connectionsLock = new();
     private TcpListener? _listener;
     private Task? _acceptLoop;
+    private Timer? _hangUpCheck;
     private long _servedConnections;
+    private long _hangUps;
 
     /// <summary>Creates a server for <paramref name="processor"/>; call <see cref="Start"/> to listen.</summary>
     /// <param name="processor">The generated <c>AsyncProcessor</c> of the service.</param>
@@ -82,6 +95,9 @@ public sealed class ThriftServer : IAsyncDisposable
     /// <summary>Number of connections accepted since start.</summary>
     public long ServedConnections => Interlocked.Read(ref _servedConnections);
 
+    /// <summary>Number of calls cancelled because their client hung up while they ran.</summary>
+    public long HangUps => Interlocked.Read(ref _hangUps);
+
     /// <summary>Binds the port without accepting yet, so <see cref="LocalEndpoint"/> is known before the first call arrives.</summary>
     /// <exception cref="SocketException">The address cannot be bound (e.g. the port is in use).</exception>
     public void Bind()
@@ -108,30 +124,69 @@ public sealed class ThriftServer : IAsyncDisposable
 
         Bind();
         _acceptLoop = Task.Run(AcceptLoopAsync);
+        _hangUpCheck = new Timer(_ => CheckForHangUps(), null, _options.HangUpCheckInterval, _options.HangUpCheckInterval);
     }
 
-    /// <summary>Stops accepting, closes every connection and waits for the loops to end.</summary>
-    public async Task StopAsync()
-    {
-        if (_stopping.IsCancellationRequested)
-        {
-            return;
-        }
+    /// <summary>Stops with a grace period of 5 seconds; see <see cref="StopAsync(TimeSpan)"/>.</summary>
+    /// <returns>When every connection loop has ended.</returns>
+    public Task StopAsync() => StopAsync(TimeSpan.FromSeconds(5));
 
-        _stopping.Cancel();
-        _listener?.Stop();
+    /// <summary>
+    /// Stops accepting and closes the idle connections; lets the running calls finish and reply for up to
+    /// <paramref name="gracePeriod"/>; then cancels the calls still running and closes their connections; returns when
+    /// every connection loop has ended.
+    /// </summary>
+    /// <param name="gracePeriod">How long running calls may take to finish.</param>
+    /// <returns>When every connection loop has ended.</returns>
+    public async Task StopAsync(TimeSpan gracePeriod)
+    {
+        Task[] loops;
         lock (_connectionsLock)
         {
-            foreach (var connection in _connections)
+            if (_stopping.IsCancellationRequested)
             {
-                connection.Close();
+                loops = [];
+            }
+            else
+            {
+                _stopping.Cancel();
+                loops = _connections.Values.Select(c => c.Loop).ToArray();
+                foreach (var connection in _connections.Values.Where(c => !c.InCall))
+                {
+                    connection.Close();
+                }
             }
         }
 
+        _listener?.Stop();
         if (_acceptLoop != null)
         {
             await _acceptLoop.ConfigureAwait(false);
         }
+
+        if (_hangUpCheck != null)
+        {
+            await _hangUpCheck.DisposeAsync().ConfigureAwait(false);
+        }
+
+        var all = Task.WhenAll(loops);
+        if (await Task.WhenAny(all, Task.Delay(gracePeriod)).ConfigureAwait(false) != all)
+        {
+            Connection[] remaining;
+            lock (_connectionsLock)
+            {
+                remaining = [.. _connections.Values];
+            }
+
+            _logger.LogWarning("{Count} calls did not finish within the grace period of {Grace} s; they are cancelled.", remaining.Length, gracePeriod.TotalSeconds);
+            foreach (var connection in remaining)
+            {
+                connection.Cancel();
+                connection.Close();
+            }
+        }
+
+        await all.ConfigureAwait(false);
     }
 
     /// <inheritdoc/>
@@ -139,6 +194,25 @@ public sealed class ThriftServer : IAsyncDisposable
     {
         await StopAsync().ConfigureAwait(false);
         _stopping.Dispose();
+    }
+
+    private void CheckForHangUps()
+    {
+        Connection[] busy;
+        lock (_connectionsLock)
+        {
+            busy = _connections.Values.Where(c => c.InCallLongerThan(_options.HangUpCheckInterval)).ToArray();
+        }
+
+        foreach (var connection in busy)
+        {
+            if (connection.ClientHungUp())
+            {
+                Interlocked.Increment(ref _hangUps);
+                _logger.LogInformation("The client at {Remote} hung up during a call; the call is cancelled.", connection.Remote);
+                connection.Cancel();
+            }
+        }
     }
 
     /// <summary>
@@ -185,13 +259,12 @@ public sealed class ThriftServer : IAsyncDisposable
 
             if (!TryTrack(client))
             {
-                _logger.LogWarning("Refused a connection from {Remote}: {Max} connections are open already.", client.Client.RemoteEndPoint, _options.MaxConnections);
+                _logger.LogWarning("Refused a connection from {Remote}: {Max} connections are open already, or the server is stopping.", client.Client.RemoteEndPoint, _options.MaxConnections);
                 client.Close();
                 continue;
             }
 
             Interlocked.Increment(ref _servedConnections);
-            _ = Task.Run(() => ServeAsync(client));
         }
     }
 
@@ -199,19 +272,23 @@ public sealed class ThriftServer : IAsyncDisposable
     {
         lock (_connectionsLock)
         {
-            if (_connections.Count >= _options.MaxConnections)
+            if (_connections.Count >= _options.MaxConnections || _stopping.IsCancellationRequested)
             {
                 return false;
             }
 
-            _connections.Add(client);
+            var connection = new Connection(client);
+            _connections.Add(client, connection);
+            // Started under the lock, so StopAsync either refuses the connection or sees its loop.
+            connection.Loop = Task.Run(() => ServeAsync(connection));
             return true;
         }
     }
 
-    private async Task ServeAsync(TcpClient client)
+    private async Task ServeAsync(Connection connection)
     {
-        var remote = client.Client.RemoteEndPoint?.ToString() ?? "?";
+        var client = connection.Client;
+        var remote = connection.Remote;
         var configuration = new TConfiguration { MaxMessageSize = _options.MaxMessageSize, RecursionLimit = 64 };
         try
         {
@@ -220,8 +297,8 @@ public sealed class ThriftServer : IAsyncDisposable
             using var transport = new FixedBufferTransport(socket, _options.BufferSize);
             var input = new CallRecordingProtocol(new TCompactProtocol(transport));
             var output = new TCompactProtocol(transport);
-            var token = _stopping.Token;
-            while (!token.IsCancellationRequested)
+            var token = connection.Token;
+            while (!_stopping.IsCancellationRequested)
             {
                 transport.ResetMessageSizeAndConsumedBytes();
                 if (!await transport.PeekAsync(token).ConfigureAwait(false))
@@ -230,6 +307,7 @@ public sealed class ThriftServer : IAsyncDisposable
                 }
 
                 input.ForgetMessage();
+                connection.BeginCall();
                 try
                 {
                     if (!await _processor.ProcessAsync(input, output, token).ConfigureAwait(false))
@@ -249,9 +327,13 @@ public sealed class ThriftServer : IAsyncDisposable
                         $"The arguments of {call.Name} are not valid: {Explain(invalid)}", token).ConfigureAwait(false);
                     throw;
                 }
+                finally
+                {
+                    connection.EndCall();
+                }
             }
         }
-        catch (Exception) when (_stopping.IsCancellationRequested)
+        catch (Exception) when (_stopping.IsCancellationRequested || connection.Token.IsCancellationRequested)
         {
         }
         catch (TTransportException hangUp) when (hangUp.Type == TTransportException.ExceptionType.EndOfFile)
@@ -275,6 +357,7 @@ public sealed class ThriftServer : IAsyncDisposable
             }
 
             client.Dispose();
+            connection.Dispose();
         }
     }
 
@@ -304,6 +387,74 @@ public sealed class ThriftServer : IAsyncDisposable
         await error.WriteAsync(output, token).ConfigureAwait(false);
         await output.WriteMessageEndAsync(token).ConfigureAwait(false);
         await output.Transport.FlushAsync(token).ConfigureAwait(false);
+    }
+
+    /// <summary>One client connection: its loop, whether a call is running, and the token its calls get.</summary>
+    private sealed class Connection : IDisposable
+    {
+        private readonly CancellationTokenSource _cancel;
+        private long _callStarted;
+
+        public Connection(TcpClient client)
+        {
+            Client = client;
+            Remote = client.Client.RemoteEndPoint?.ToString() ?? "?";
+            // Not linked to the server's stopping token: on shutdown running calls get the grace period before they are cancelled.
+            _cancel = new CancellationTokenSource();
+        }
+
+        public TcpClient Client { get; }
+
+        public string Remote { get; }
+
+        public Task Loop { get; set; } = Task.CompletedTask;
+
+        public CancellationToken Token => _cancel.Token;
+
+        public bool InCall => Interlocked.Read(ref _callStarted) != 0;
+
+        public void BeginCall() => Interlocked.Exchange(ref _callStarted, System.Diagnostics.Stopwatch.GetTimestamp());
+
+        public void EndCall() => Interlocked.Exchange(ref _callStarted, 0);
+
+        public bool InCallLongerThan(TimeSpan time)
+        {
+            var started = Interlocked.Read(ref _callStarted);
+            return started != 0 && System.Diagnostics.Stopwatch.GetElapsedTime(started) > time;
+        }
+
+        /// <summary>
+        /// Whether the client closed its side: the socket reads as ready with nothing to read. A pipelining client's next
+        /// request is data, not a hang-up.
+        /// </summary>
+        public bool ClientHungUp()
+        {
+            try
+            {
+                var socket = Client.Client;
+                return socket.Poll(0, SelectMode.SelectRead) && socket.Available == 0;
+            }
+            catch (Exception e) when (e is ObjectDisposedException or SocketException)
+            {
+                return true;
+            }
+        }
+
+        public void Cancel()
+        {
+            try
+            {
+                _cancel.Cancel();
+            }
+            catch (ObjectDisposedException)
+            {
+                // The loop has ended meanwhile.
+            }
+        }
+
+        public void Close() => Client.Close();
+
+        public void Dispose() => _cancel.Dispose();
     }
 
     /// <summary>Remembers the name and sequence id of the call being read, so a refusal can be answered to it.</summary>

@@ -5,12 +5,17 @@ namespace MMIHosting.Sessions;
 /// non-empty parts is a scene id on its own with avatar <c>"0"</c>, as MOSIM's C# adapter reads it (ids of nested
 /// co-simulations carry no <c>':'</c>).
 /// </summary>
-internal readonly record struct SessionId(string Scene, string Avatar)
+/// <param name="Scene">The scene part.</param>
+/// <param name="Avatar">The avatar part (<see cref="DefaultAvatar"/> when the id names only a scene).</param>
+public readonly record struct SessionId(string Scene, string Avatar)
 {
     /// <summary>The avatar used when the id names only a scene.</summary>
     public const string DefaultAvatar = "0";
 
     /// <summary>Splits a session id; null or empty ids give <see langword="false"/>.</summary>
+    /// <param name="text">The id as the client sent it.</param>
+    /// <param name="id">The parts.</param>
+    /// <returns>Whether there was an id.</returns>
     public static bool TryParse(string? text, out SessionId id)
     {
         if (string.IsNullOrEmpty(text))
@@ -26,5 +31,7 @@ internal readonly record struct SessionId(string Scene, string Avatar)
         return true;
     }
 
+    /// <summary>The id in MOSIM's form, <c>"&lt;scene&gt;:&lt;avatar&gt;"</c>.</summary>
+    /// <returns>The id.</returns>
     public override string ToString() => $"{Scene}:{Avatar}";
 }

@@ -15,7 +15,10 @@ internal enum SessionCreation
     AlreadyExists,
 }
 
-/// <summary>The open sessions: scenes by scene id, each with its avatars.</summary>
+/// <summary>
+/// The open sessions: scenes by scene id, each with its avatars. Every change of the structure (a scene or avatar added
+/// or removed, an avatar closed) happens under one lock, so a close can never miss an avatar that is being added.
+/// </summary>
 internal sealed class SessionRegistry
 {
     private readonly ConcurrentDictionary<string, SceneSession> _scenes = new(StringComparer.Ordinal);
@@ -69,23 +72,28 @@ internal sealed class SessionRegistry
     }
 
     /// <summary>Adds the avatar to an existing scene if it is missing (MOSIM clients load MMUs for avatars whose CreateSession they ignored).</summary>
-    public AvatarSession? FindOrAddAvatar(SessionId id)
+    public (SceneSession Scene, AvatarSession Avatar)? FindOrAddAvatar(SessionId id)
     {
         lock (_structureLock)
         {
-            var scene = FindScene(id);
-            return scene?.Avatars.GetOrAdd(id.Avatar, _ => new AvatarSession(id, scene));
+            if (!_scenes.TryGetValue(id.Scene, out var scene))
+            {
+                return null;
+            }
+
+            scene.Touch();
+            return (scene, scene.Avatars.GetOrAdd(id.Avatar, _ => new AvatarSession(id, scene)));
         }
     }
 
-    /// <summary>Removes an avatar, and its scene when it was the last one; returns the removed avatars.</summary>
-    public IReadOnlyList<AvatarSession> Close(SessionId id)
+    /// <summary>Removes and closes an avatar, and its scene when it was the last one; returns the instances to dispose, or null for an unknown session.</summary>
+    public IReadOnlyList<Instances.MmuInstance>? Close(SessionId id)
     {
         lock (_structureLock)
         {
             if (!_scenes.TryGetValue(id.Scene, out var scene) || !scene.Avatars.TryRemove(id.Avatar, out var avatar))
             {
-                return [];
+                return null;
             }
 
             if (scene.Avatars.IsEmpty)
@@ -93,33 +101,39 @@ internal sealed class SessionRegistry
                 _scenes.TryRemove(id.Scene, out _);
             }
 
-            return [avatar];
+            return avatar.Close();
         }
     }
 
-    /// <summary>Removes every scene idle for longer than <paramref name="timeout"/>; returns the removed scenes.</summary>
-    public IReadOnlyList<SceneSession> RemoveIdle(TimeSpan timeout)
+    /// <summary>Removes and closes every scene idle for longer than <paramref name="timeout"/>; returns them with the instances to dispose.</summary>
+    public IReadOnlyList<(SceneSession Scene, IReadOnlyList<Instances.MmuInstance> Instances)> RemoveIdle(TimeSpan timeout)
     {
         lock (_structureLock)
         {
             var idle = _scenes.Values.Where(s => s.IdleTime > timeout).ToArray();
-            foreach (var scene in idle)
-            {
-                _scenes.TryRemove(scene.SceneId, out _);
-            }
-
-            return idle;
+            return idle.Select(scene => (scene, RemoveLocked(scene))).ToArray();
         }
     }
 
-    /// <summary>Removes everything (adapter shutdown).</summary>
-    public IReadOnlyList<SceneSession> RemoveAll()
+    /// <summary>Removes and closes everything (host shutdown); returns the instances to dispose.</summary>
+    public IReadOnlyList<Instances.MmuInstance> RemoveAll()
     {
         lock (_structureLock)
         {
-            var all = _scenes.Values.ToArray();
-            _scenes.Clear();
-            return all;
+            return _scenes.Values.ToArray().SelectMany(RemoveLocked).ToArray();
         }
+    }
+
+    private IReadOnlyList<Instances.MmuInstance> RemoveLocked(SceneSession scene)
+    {
+        _scenes.TryRemove(scene.SceneId, out _);
+        var instances = new List<Instances.MmuInstance>();
+        foreach (var avatar in scene.Avatars.Values)
+        {
+            instances.AddRange(avatar.Close());
+        }
+
+        scene.Avatars.Clear();
+        return instances;
     }
 }

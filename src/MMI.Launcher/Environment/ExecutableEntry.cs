@@ -67,7 +67,7 @@ internal sealed record ExecutableEntry(ExecutableKind Kind, string Folder, MExec
         var description = Manifest.ReadExecutableDescription(manifest);
         // The paper asks for a file extension, but a native Linux executable has none; the launcher runs it all the same.
         var errors = ManifestValidator.Validate(description).Errors
-            .Where(e => !(e.Field == nameof(MExecutableDescription.ExecutableName) && e.Message.Contains("has no extension", StringComparison.Ordinal)))
+            .Where(e => e.Rule != ManifestRule.FileNameWithoutExtension)
             .ToArray();
         if (errors.Length > 0)
         {

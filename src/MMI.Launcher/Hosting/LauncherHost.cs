@@ -12,7 +12,7 @@ namespace MMILauncher.Hosting;
 /// A running MMI environment: the register, and one supervised child process per adapter and service of the
 /// environment folder, each registered with the register by itself.
 /// </summary>
-internal sealed class LauncherHost : IAsyncDisposable
+public sealed class LauncherHost : IAsyncDisposable
 {
     private readonly ILogger _logger;
     private int _stopped;
@@ -26,17 +26,23 @@ internal sealed class LauncherHost : IAsyncDisposable
         _logger = logger;
     }
 
-    public EnvironmentLayout Environment { get; }
+    internal EnvironmentLayout Environment { get; }
 
-    public RegisterServer Register { get; }
+    internal RegisterServer Register { get; }
 
+    /// <summary>Where the register listens (with the real port when port 0 was asked for).</summary>
     public MIPAddress RegisterAddress => Register.Address;
 
-    public IReadOnlyList<ChildSupervisor> Children { get; }
+    internal IReadOnlyList<ChildSupervisor> Children { get; }
 
     /// <summary>Broken descriptions found in Adapters/ and Services/; everything else was started.</summary>
     public IReadOnlyList<string> Problems { get; }
 
+    /// <summary>Starts the register, then every adapter and service of the environment as a supervised child process.</summary>
+    /// <param name="options">The environment folder, the register's address, supervision and liveness settings.</param>
+    /// <param name="loggers">Where the launcher logs.</param>
+    /// <returns>The running environment; dispose it to stop everything.</returns>
+    /// <exception cref="System.Net.Sockets.SocketException">The register's address cannot be bound.</exception>
     public static LauncherHost Start(LauncherOptions options, ILoggerFactory loggers)
     {
         var logger = loggers.CreateLogger("mmi-launcher");
@@ -70,7 +76,7 @@ internal sealed class LauncherHost : IAsyncDisposable
         return new LauncherHost(environment, register, children, problems, logger);
     }
 
-    public async Task<StatusSnapshot> SnapshotAsync(StatusCollector collector, CancellationToken token = default) =>
+    internal async Task<StatusSnapshot> SnapshotAsync(StatusCollector collector, CancellationToken token = default) =>
         await collector.CollectAsync(Children, Problems, token).ConfigureAwait(false);
 
     /// <summary>Stops every child (SIGTERM, then kill after the timeout) and then the register; leaves no process behind.</summary>
@@ -86,6 +92,8 @@ internal sealed class LauncherHost : IAsyncDisposable
         await Register.StopAsync().ConfigureAwait(false);
     }
 
+    /// <summary>Stops everything and releases the children's resources.</summary>
+    /// <returns>When everything has stopped.</returns>
     public async ValueTask DisposeAsync()
     {
         await StopAsync().ConfigureAwait(false);

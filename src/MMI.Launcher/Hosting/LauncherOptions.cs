@@ -3,8 +3,8 @@ using MMIStandard;
 
 namespace MMILauncher.Hosting;
 
-/// <summary>Settings of <c>mmi-launcher run</c>.</summary>
-internal sealed record LauncherOptions
+/// <summary>Settings of <c>mmi-launcher run</c> and of <see cref="LauncherHost.Start"/>.</summary>
+public sealed record LauncherOptions
 {
     /// <summary>The environment folder. Defaults to <c>./Environment</c>.</summary>
     public string Environment { get; init; } = "Environment";

@@ -50,7 +50,16 @@ internal sealed class ChildSupervisor : IAsyncDisposable
 
     public int Restarts { get; private set; }
 
-    public int? ProcessId => _process is { HasExited: false } p ? p.Id : null;
+    public int? ProcessId
+    {
+        get
+        {
+            lock (_lock)
+            {
+                return _process is { HasExited: false } p ? p.Id : null;
+            }
+        }
+    }
 
     public string LogFile { get; }
 
@@ -95,16 +104,17 @@ internal sealed class ChildSupervisor : IAsyncDisposable
             var started = DateTime.UtcNow;
             try
             {
+                // Also waits until the asynchronous output readers have delivered the last lines.
                 await process.WaitForExitAsync(token).ConfigureAwait(false);
             }
             catch (OperationCanceledException)
             {
+                // StopAsync ends and disposes the process.
                 return;
             }
 
-            // Let the asynchronous output readers deliver the last lines before they are shown.
-            process.WaitForExit();
             var exitCode = process.ExitCode;
+            ForgetProcess(process);
             CloseLog($"exited with code {exitCode}");
             if (token.IsCancellationRequested)
             {
@@ -203,6 +213,33 @@ internal sealed class ChildSupervisor : IAsyncDisposable
         return process;
     }
 
+    private static bool HasExited(Process process)
+    {
+        try
+        {
+            return process.HasExited;
+        }
+        catch (InvalidOperationException)
+        {
+            // Disposed by the supervision loop, which saw it exit.
+            return true;
+        }
+    }
+
+    /// <summary>Gives back an exited process's handle and pipes; each restart would otherwise keep them until finalisation.</summary>
+    private void ForgetProcess(Process process)
+    {
+        lock (_lock)
+        {
+            if (ReferenceEquals(_process, process))
+            {
+                _process = null;
+            }
+        }
+
+        process.Dispose();
+    }
+
     private void OpenLog(ProcessStartInfo info)
     {
         Directory.CreateDirectory(_environment.Logs);
@@ -267,7 +304,7 @@ internal sealed class ChildSupervisor : IAsyncDisposable
             process = _process;
         }
 
-        if (process is { HasExited: false })
+        if (process != null && !HasExited(process))
         {
             Signals.Terminate(process);
             using var grace = new CancellationTokenSource(_policy.StopTimeout);
@@ -288,6 +325,11 @@ internal sealed class ChildSupervisor : IAsyncDisposable
             await _loop.ConfigureAwait(false);
         }
 
+        if (process != null)
+        {
+            ForgetProcess(process);
+        }
+
         CloseLog("stopped by the launcher");
         if (Port != 0)
         {
@@ -300,7 +342,6 @@ internal sealed class ChildSupervisor : IAsyncDisposable
     public async ValueTask DisposeAsync()
     {
         await StopAsync().ConfigureAwait(false);
-        _process?.Dispose();
         _stopping.Dispose();
     }
 

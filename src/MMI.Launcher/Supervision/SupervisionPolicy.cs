@@ -1,7 +1,7 @@
 namespace MMILauncher.Supervision;
 
 /// <summary>How children are restarted and stopped.</summary>
-internal sealed record SupervisionPolicy
+public sealed record SupervisionPolicy
 {
     /// <summary>Delay before the first restart; doubled after each further failure. Defaults to 0.5 s.</summary>
     public TimeSpan FirstRestartDelay { get; init; } = TimeSpan.FromMilliseconds(500);

@@ -65,7 +65,7 @@ public static partial class ManifestValidator
         {
             if (string.IsNullOrWhiteSpace(constraint.ID))
             {
-                Warn(found, path + ".ID", "a prerequisite constraint should have an ID so instructions can refer to it.");
+                Warn(found, ManifestRule.PrerequisiteWithoutId, path + ".ID", "a prerequisite constraint should have an ID so instructions can refer to it.");
             }
         });
         CheckDependencies(found, description.Dependencies);
@@ -73,7 +73,7 @@ public static partial class ManifestValidator
         {
             if (string.IsNullOrWhiteSpace(ev))
             {
-                Warn(found, path, "an event type should not be blank.");
+                Warn(found, ManifestRule.BlankEntry, path, "an event type should not be blank.");
             }
         });
         CheckParameters(found, description.Parameters, nameof(MMUDescription.Parameters));
@@ -107,7 +107,7 @@ public static partial class ManifestValidator
         {
             if (string.IsNullOrWhiteSpace(dep))
             {
-                Warn(found, path, "a dependency should not be blank.");
+                Warn(found, ManifestRule.BlankEntry, path, "a dependency should not be blank.");
             }
         });
         CheckUrl(found, description.ServiceUrl, nameof(MExecutableDescription.ServiceUrl));
@@ -125,19 +125,19 @@ public static partial class ManifestValidator
         const string field = "ID";
         if (string.IsNullOrWhiteSpace(raw))
         {
-            Error(found, field, "ID is required and must not be blank; it identifies the MMU in the library and in the register.");
+            Error(found, ManifestRule.RequiredFieldMissing, field, "ID is required and must not be blank; it identifies the MMU in the library and in the register.");
             return string.Empty;
         }
 
         var id = raw.Trim();
         if (id.Length != raw.Length)
         {
-            Warn(found, field, $"the ID \"{raw}\" has leading or trailing white space, which MOSIM strips; \"{id}\" is used. Remove the white space.");
+            Warn(found, ManifestRule.IdWhiteSpace, field, $"the ID \"{raw}\" has leading or trailing white space, which MOSIM strips; \"{id}\" is used. Remove the white space.");
         }
 
         if (id.Any(char.IsControl))
         {
-            Warn(found, field, "the ID contains control characters (tabs, line breaks); only plain spaces are expected inside an ID.");
+            Warn(found, ManifestRule.IdControlCharacters, field, "the ID contains control characters (tabs, line breaks); only plain spaces are expected inside an ID.");
         }
 
         if (!recommendForm)
@@ -148,22 +148,22 @@ public static partial class ManifestValidator
         var match = RecommendedId().Match(id);
         if (Guid.TryParse(id, out _))
         {
-            Warn(found, field, $"the ID \"{id}\" is a GUID (as MOSIM's generator writes); the recommended form is vendor-domain-or-email:Name/Version, for example \"example.com:{NameOr(name)}/{VersionOr(version)}\".");
+            Warn(found, ManifestRule.IdIsGuid, field, $"the ID \"{id}\" is a GUID (as MOSIM's generator writes); the recommended form is vendor-domain-or-email:Name/Version, for example \"example.com:{NameOr(name)}/{VersionOr(version)}\".");
         }
         else if (!match.Success)
         {
-            Warn(found, field, $"the ID \"{id}\" does not follow the recommended form vendor-domain-or-email:Name/Version, for example \"example.com:{NameOr(name)}/{VersionOr(version)}\".");
+            Warn(found, ManifestRule.IdNotInRecommendedForm, field, $"the ID \"{id}\" does not follow the recommended form vendor-domain-or-email:Name/Version, for example \"example.com:{NameOr(name)}/{VersionOr(version)}\".");
         }
         else
         {
             if (!string.IsNullOrWhiteSpace(name) && !string.Equals(match.Groups["name"].Value, name.Trim(), StringComparison.Ordinal))
             {
-                Warn(found, field, $"the name part \"{match.Groups["name"].Value}\" of the ID differs from Name \"{name}\".");
+                Warn(found, ManifestRule.IdNameMismatch, field, $"the name part \"{match.Groups["name"].Value}\" of the ID differs from Name \"{name}\".");
             }
 
             if (!string.IsNullOrWhiteSpace(version) && !string.Equals(match.Groups["version"].Value, version.Trim(), StringComparison.Ordinal))
             {
-                Warn(found, field, $"the version part \"{match.Groups["version"].Value}\" of the ID differs from Version \"{version}\"; a new version needs a new ID.");
+                Warn(found, ManifestRule.IdVersionMismatch, field, $"the version part \"{match.Groups["version"].Value}\" of the ID differs from Version \"{version}\"; a new version needs a new ID.");
             }
         }
 
@@ -191,7 +191,7 @@ public static partial class ManifestValidator
         if (MmuLanguages.IsCSharp(language) && !extension.Equals(".dll", StringComparison.OrdinalIgnoreCase)
             && !extension.Equals(".exe", StringComparison.OrdinalIgnoreCase))
         {
-            Warn(found, field, $"a C# MMU is normally a .dll; \"{assemblyName}\" has the extension {extension}.");
+            Warn(found, ManifestRule.UnusualAssemblyExtension, field, $"a C# MMU is normally a .dll; \"{assemblyName}\" has the extension {extension}.");
         }
     }
 
@@ -199,7 +199,7 @@ public static partial class ManifestValidator
     {
         if (RelativeFilePath.Problem(fileName) is { } problem)
         {
-            Error(found, field, $"\"{fileName}\" {problem}; give the file name inside the package.");
+            Error(found, ManifestRule.InvalidFilePath, field, $"\"{fileName}\" {problem}; give the file name inside the package.");
             return false;
         }
 
@@ -207,7 +207,7 @@ public static partial class ManifestValidator
         name = name[(name.LastIndexOf('/') + 1)..];
         if (string.IsNullOrEmpty(Path.GetExtension(name)))
         {
-            Error(found, field, $"\"{fileName}\" has no extension; the paper requires the full file name, for example \"{name}.dll\".");
+            Error(found, ManifestRule.FileNameWithoutExtension, field, $"\"{fileName}\" has no extension; the paper requires the full file name, for example \"{name}.dll\".");
             return false;
         }
 
@@ -224,11 +224,11 @@ public static partial class ManifestValidator
         // An MMU in an unknown language is never loaded; an adapter or service in a new language is how new languages arrive.
         if (unknownIsError)
         {
-            Error(found, "Language", $"\"{language}\" is not a known language, so no adapter loads the MMU. Known: {string.Join(", ", MmuLanguages.KnownSpellings)}.");
+            Error(found, ManifestRule.UnknownLanguage, "Language", $"\"{language}\" is not a known language, so no adapter loads the MMU. Known: {string.Join(", ", MmuLanguages.KnownSpellings)}.");
         }
         else
         {
-            Warn(found, "Language", $"\"{language}\" is not a known language; no adapter may load it. Known: {string.Join(", ", MmuLanguages.KnownSpellings)}.");
+            Warn(found, ManifestRule.UnknownLanguage, "Language", $"\"{language}\" is not a known language; no adapter may load it. Known: {string.Join(", ", MmuLanguages.KnownSpellings)}.");
         }
     }
 
@@ -238,22 +238,22 @@ public static partial class ManifestValidator
         {
             if (string.IsNullOrWhiteSpace(dependency.ID))
             {
-                Error(found, path + ".ID", "a dependency needs an ID (for example the service name \"ikService\").");
+                Error(found, ManifestRule.DependencyWithoutId, path + ".ID", "a dependency needs an ID (for example the service name \"ikService\").");
             }
 
             if (dependency.MinVersion is null)
             {
-                Error(found, path + ".MinVersion", "MinVersion is required by the IDL; MOSIM cannot send a dependency without it.");
+                Error(found, ManifestRule.DependencyWithoutVersion, path + ".MinVersion", "MinVersion is required by the IDL; MOSIM cannot send a dependency without it.");
             }
 
             if (dependency.MaxVersion is null)
             {
-                Error(found, path + ".MaxVersion", "MaxVersion is required by the IDL; MOSIM cannot send a dependency without it.");
+                Error(found, ManifestRule.DependencyWithoutVersion, path + ".MaxVersion", "MaxVersion is required by the IDL; MOSIM cannot send a dependency without it.");
             }
 
             if (dependency.MinVersion is { } min && dependency.MaxVersion is { } max && Compare(min, max) > 0)
             {
-                Warn(found, path, $"MinVersion {Format(min)} is above MaxVersion {Format(max)}, so no version satisfies the dependency.");
+                Warn(found, ManifestRule.DependencyVersionsCrossed, path, $"MinVersion {Format(min)} is above MaxVersion {Format(max)}, so no version satisfies the dependency.");
             }
         });
     }
@@ -283,16 +283,16 @@ public static partial class ManifestValidator
         {
             if (string.IsNullOrWhiteSpace(parameter.Name))
             {
-                Error(found, path + ".Name", "a parameter needs a Name; instructions pass values by this name.");
+                Error(found, ManifestRule.ParameterWithoutName, path + ".Name", "a parameter needs a Name; instructions pass values by this name.");
             }
             else if (parameter.Name.Trim().Length != parameter.Name.Length)
             {
-                Error(found, path + ".Name", $"the parameter name \"{parameter.Name}\" has leading or trailing white space; instructions would have to repeat it exactly. Remove it.");
+                Error(found, ManifestRule.ParameterNamePadded, path + ".Name", $"the parameter name \"{parameter.Name}\" has leading or trailing white space; instructions would have to repeat it exactly. Remove it.");
             }
             else if (!seen.Add(parameter.Name))
             {
                 // Instruction properties are a dictionary: two declarations of one name cannot both be given a value.
-                Error(found, path + ".Name", $"the parameter \"{parameter.Name}\" is declared more than once; instructions can pass only one value per name.");
+                Error(found, ManifestRule.DuplicateParameter, path + ".Name", $"the parameter \"{parameter.Name}\" is declared more than once; instructions can pass only one value per name.");
             }
 
             CheckParameterType(found, parameter.Type, path + ".Type");
@@ -303,7 +303,7 @@ public static partial class ManifestValidator
     {
         if (string.IsNullOrWhiteSpace(type))
         {
-            Error(found, field, "a parameter needs a Type (for example \"ID\", \"bool\", \"float\" or \"{Left,Right}\").");
+            Error(found, ManifestRule.ParameterWithoutType, field, "a parameter needs a Type (for example \"ID\", \"bool\", \"float\" or \"{Left,Right}\").");
             return;
         }
 
@@ -316,7 +316,7 @@ public static partial class ManifestValidator
 
         if (!ParameterTypes.Contains(trimmed))
         {
-            Warn(found, field, $"\"{type}\" is neither a known MOSIM parameter type ({string.Join(", ", ParameterTypes)}) nor an enumeration like \"{{Left,Right}}\".");
+            Warn(found, ManifestRule.UnknownParameterType, field, $"\"{type}\" is neither a known MOSIM parameter type ({string.Join(", ", ParameterTypes)}) nor an enumeration like \"{{Left,Right}}\".");
         }
     }
 
@@ -325,21 +325,21 @@ public static partial class ManifestValidator
         var inner = trimmed.Length >= 2 && trimmed[0] == '{' && trimmed[^1] == '}' ? trimmed[1..^1] : null;
         if (inner is null || inner.Contains('{') || inner.Contains('}'))
         {
-            Error(found, field, $"\"{type}\" is not a well-formed enumeration; write the options inside one pair of braces, for example \"{{Left,Right}}\".");
+            Error(found, ManifestRule.MalformedEnumeration, field, $"\"{type}\" is not a well-formed enumeration; write the options inside one pair of braces, for example \"{{Left,Right}}\".");
             return;
         }
 
         var options = inner.Split(',').Select(o => o.Trim()).ToArray();
         if (options.Any(o => o.Length == 0))
         {
-            Error(found, field, $"the enumeration \"{type}\" has a blank option; give each option a name, for example \"{{Left,Right}}\".");
+            Error(found, ManifestRule.MalformedEnumeration, field, $"the enumeration \"{type}\" has a blank option; give each option a name, for example \"{{Left,Right}}\".");
             return;
         }
 
         var duplicates = options.GroupBy(o => o, StringComparer.Ordinal).Where(g => g.Count() > 1).Select(g => g.Key).ToArray();
         if (duplicates.Length > 0)
         {
-            Error(found, field, $"the enumeration \"{type}\" lists {string.Join(", ", duplicates.Select(d => $"\"{d}\""))} more than once.");
+            Error(found, ManifestRule.MalformedEnumeration, field, $"the enumeration \"{type}\" lists {string.Join(", ", duplicates.Select(d => $"\"{d}\""))} more than once.");
         }
     }
 
@@ -347,7 +347,7 @@ public static partial class ManifestValidator
     {
         if (properties is not null && properties.Keys.Any(string.IsNullOrWhiteSpace))
         {
-            Warn(found, field, "a property key is blank.");
+            Warn(found, ManifestRule.BlankEntry, field, "a property key is blank.");
         }
     }
 
@@ -360,7 +360,7 @@ public static partial class ManifestValidator
 
         if (!Uri.TryCreate(url, UriKind.Absolute, out var uri) || (uri.Scheme != Uri.UriSchemeHttp && uri.Scheme != Uri.UriSchemeHttps))
         {
-            Warn(found, field, $"\"{url}\" is not an absolute http(s) address.");
+            Warn(found, ManifestRule.InvalidUrl, field, $"\"{url}\" is not an absolute http(s) address.");
         }
     }
 
@@ -376,7 +376,7 @@ public static partial class ManifestValidator
             var path = $"{field}[{i}]";
             if (entries[i] is null)
             {
-                Error(found, path, "the entry is null; remove it or give a value.");
+                Error(found, ManifestRule.NullEntry, path, "the entry is null; remove it or give a value.");
                 continue;
             }
 
@@ -388,7 +388,7 @@ public static partial class ManifestValidator
     {
         if (string.IsNullOrWhiteSpace(value))
         {
-            Error(found, field, $"{field} is required and must not be blank: {what}.");
+            Error(found, ManifestRule.RequiredFieldMissing, field, $"{field} is required and must not be blank: {what}.");
             return false;
         }
 
@@ -399,15 +399,15 @@ public static partial class ManifestValidator
     {
         if (string.IsNullOrWhiteSpace(value))
         {
-            Warn(found, field, $"{field} is blank; the IDL requires it, so MOSIM sends an empty string.");
+            Warn(found, ManifestRule.RecommendedFieldBlank, field, $"{field} is blank; the IDL requires it, so MOSIM sends an empty string.");
         }
     }
 
-    private static void Error(List<ManifestDiagnostic> found, string field, string message) =>
-        found.Add(new ManifestDiagnostic(ManifestSeverity.Error, field, message));
+    private static void Error(List<ManifestDiagnostic> found, ManifestRule rule, string field, string message) =>
+        found.Add(new ManifestDiagnostic(ManifestSeverity.Error, rule, field, message));
 
-    private static void Warn(List<ManifestDiagnostic> found, string field, string message) =>
-        found.Add(new ManifestDiagnostic(ManifestSeverity.Warning, field, message));
+    private static void Warn(List<ManifestDiagnostic> found, ManifestRule rule, string field, string message) =>
+        found.Add(new ManifestDiagnostic(ManifestSeverity.Warning, rule, field, message));
 
     // prefix = internet domain (at least two labels) or e-mail address at such a domain; Name may hold inner spaces.
     [GeneratedRegex(@"^(?<prefix>(?:[^@\s:/]+@)?[A-Za-z0-9](?:[A-Za-z0-9-]*[A-Za-z0-9])?(?:\.[A-Za-z0-9](?:[A-Za-z0-9-]*[A-Za-z0-9])?)+):(?<name>[^/:\s](?:[^/:]*[^/:\s])?)/(?<version>[^/\s]+)$")]

@@ -115,13 +115,13 @@ public sealed class MmuPackage
             }
             catch (Exception e) when (e is IOException or UnauthorizedAccessException)
             {
-                throw new MmuPackageException(full, $"the folder cannot be read ({e.Message}).", e);
+                throw new MmuPackageException(full, MmuPackageProblem.Unreadable, $"the folder cannot be read ({e.Message}).", e);
             }
         }
 
         if (!File.Exists(full))
         {
-            throw new MmuPackageException(full, "no folder or file exists at this path.");
+            throw new MmuPackageException(full, MmuPackageProblem.NotFound, "no folder or file exists at this path.");
         }
 
         try
@@ -132,11 +132,11 @@ public sealed class MmuPackage
         }
         catch (InvalidDataException e)
         {
-            throw new MmuPackageException(full, $"it is not a readable zip archive ({e.Message}).", e);
+            throw new MmuPackageException(full, MmuPackageProblem.NotAZip, $"it is not a readable zip archive ({e.Message}).", e);
         }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException)
         {
-            throw new MmuPackageException(full, $"it cannot be read ({e.Message}).", e);
+            throw new MmuPackageException(full, MmuPackageProblem.Unreadable, $"it cannot be read ({e.Message}).", e);
         }
     }
 
@@ -153,14 +153,14 @@ public sealed class MmuPackage
         var destination = Path.GetFullPath(destinationFolder);
         if (File.Exists(destination) || (Directory.Exists(destination) && Directory.EnumerateFileSystemEntries(destination).Any()))
         {
-            throw new MmuPackageException(SourcePath, $"the destination '{destination}' exists and is not an empty folder; nothing was extracted.");
+            throw new MmuPackageException(SourcePath, MmuPackageProblem.DestinationNotEmpty, $"the destination '{destination}' exists and is not an empty folder; nothing was extracted.");
         }
 
         var sourcePrefix = SourcePath.EndsWith(Path.DirectorySeparatorChar) ? SourcePath : SourcePath + Path.DirectorySeparatorChar;
         if (!IsZip && (destination + Path.DirectorySeparatorChar).StartsWith(sourcePrefix, StringComparison.Ordinal))
         {
             // The copy would become part of the package and make it hold two description.json files.
-            throw new MmuPackageException(SourcePath, $"the destination '{destination}' lies inside the package folder; nothing was copied.");
+            throw new MmuPackageException(SourcePath, MmuPackageProblem.DestinationInsidePackage, $"the destination '{destination}' lies inside the package folder; nothing was copied.");
         }
 
         var created = !Directory.Exists(destination);
@@ -173,7 +173,7 @@ public sealed class MmuPackage
                 CopyAll(destination, file =>
                 {
                     var entry = archive.GetEntry(file.Location)
-                        ?? throw new MmuPackageException(SourcePath, $"the entry '{file.Location}' disappeared since the package was opened.");
+                        ?? throw new MmuPackageException(SourcePath, MmuPackageProblem.ChangedSinceOpened, $"the entry '{file.Location}' disappeared since the package was opened.");
                     return entry.Open();
                 });
             }
@@ -190,7 +190,7 @@ public sealed class MmuPackage
         catch (Exception e) when (e is IOException or UnauthorizedAccessException or InvalidDataException)
         {
             Cleanup(destination, created);
-            throw new MmuPackageException(SourcePath, $"extracting to '{destination}' failed ({e.Message}); nothing was kept.", e);
+            throw new MmuPackageException(SourcePath, MmuPackageProblem.ExtractionFailed, $"extracting to '{destination}' failed ({e.Message}); nothing was kept.", e);
         }
 
         return Open(destination);
@@ -220,17 +220,17 @@ public sealed class MmuPackage
         var target = Path.GetFullPath(Path.Combine(destination, relativePath.Replace('/', Path.DirectorySeparatorChar)));
         return target.StartsWith(prefix, StringComparison.Ordinal)
             ? target
-            : throw new MmuPackageException(SourcePath, $"'{relativePath}' would be written outside '{destination}'.");
+            : throw new MmuPackageException(SourcePath, MmuPackageProblem.PathOutsidePackage, $"'{relativePath}' would be written outside '{destination}'.");
     }
 
     /// <summary>Copies the declared length and no more, so a zip whose data is larger than its header says cannot fill the disk.</summary>
     private void CopyExactly(Stream input, Stream output, MmuPackageFile file)
     {
         var total = CopyAtMost(input, output, file.Length,
-            () => new MmuPackageException(SourcePath, $"'{file.RelativePath}' holds more data than its declared {file.Length} bytes."));
+            () => new MmuPackageException(SourcePath, MmuPackageProblem.ChangedSinceOpened, $"'{file.RelativePath}' holds more data than its declared {file.Length} bytes."));
         if (total != file.Length)
         {
-            throw new MmuPackageException(SourcePath, $"'{file.RelativePath}' changed since the package was opened ({total} bytes instead of {file.Length}).");
+            throw new MmuPackageException(SourcePath, MmuPackageProblem.ChangedSinceOpened, $"'{file.RelativePath}' changed since the package was opened ({total} bytes instead of {file.Length}).");
         }
     }
 
@@ -299,7 +299,7 @@ public sealed class MmuPackage
                 var target = info.ResolveLinkTarget(returnFinalTarget: true)?.FullName;
                 if (target is null || !target.StartsWith(prefix, StringComparison.Ordinal))
                 {
-                    throw new MmuPackageException(folder, $"'{Relative(folder, info.FullName)}' is a link to '{info.LinkTarget}', outside the package.");
+                    throw new MmuPackageException(folder, MmuPackageProblem.LinkOutsidePackage, $"'{Relative(folder, info.FullName)}' is a link to '{info.LinkTarget}', outside the package.");
                 }
             }
 
@@ -330,7 +330,7 @@ public sealed class MmuPackage
             // Two entries for one path would silently overwrite each other on extraction (and differ by case on Windows).
             if (!seen.Add(normalized + (isFolder ? "/" : string.Empty)))
             {
-                throw new MmuPackageException(zipPath, $"the entry '{name}' occurs more than once (names are compared ignoring case).");
+                throw new MmuPackageException(zipPath, MmuPackageProblem.DuplicateEntry, $"the entry '{name}' occurs more than once (names are compared ignoring case).");
             }
 
             entries.Add(new Entry(normalized, name, entry.Length, isFolder));
@@ -342,7 +342,7 @@ public sealed class MmuPackage
     /// <summary>Refuses names that could escape the extraction folder and returns the name with <c>/</c> separators, without <c>.</c> or empty segments.</summary>
     private static string Normalize(string zipPath, string name) =>
         RelativeFilePath.Problem(name) is { } problem
-            ? throw new MmuPackageException(zipPath, $"the entry '{name}' {problem}.")
+            ? throw new MmuPackageException(zipPath, MmuPackageProblem.InvalidEntryName, $"the entry '{name}' {problem}.")
             : RelativeFilePath.Normalize(name);
 
     private static MmuPackage FromEntries(string source, bool isZip, List<Entry> allEntries, Func<Entry, Stream> open)
@@ -351,12 +351,12 @@ public sealed class MmuPackage
         var descriptions = entries.Where(e => string.Equals(FileName(e.Path), Manifest.FileName, StringComparison.OrdinalIgnoreCase)).ToList();
         if (descriptions.Count == 0)
         {
-            throw new MmuPackageException(source, $"it contains no {Manifest.FileName}; put it at the top or in one root folder (paper §3.8, Fig. 1).");
+            throw new MmuPackageException(source, MmuPackageProblem.NoDescription, $"it contains no {Manifest.FileName}; put it at the top or in one root folder (paper §3.8, Fig. 1).");
         }
 
         if (descriptions.Count > 1)
         {
-            throw new MmuPackageException(source, $"it contains {descriptions.Count} {Manifest.FileName} files ({string.Join(", ", descriptions.Select(d => d.Path))}); a package holds exactly one MMU.");
+            throw new MmuPackageException(source, MmuPackageProblem.SeveralDescriptions, $"it contains {descriptions.Count} {Manifest.FileName} files ({string.Join(", ", descriptions.Select(d => d.Path))}); a package holds exactly one MMU.");
         }
 
         var descriptionEntry = descriptions[0];
@@ -364,20 +364,20 @@ public sealed class MmuPackage
         var root = slash < 0 ? string.Empty : descriptionEntry.Path[..slash];
         if (root.Contains('/'))
         {
-            throw new MmuPackageException(source, $"{descriptionEntry.Path} is nested too deep; description.json must be at the top or in one root folder (paper §3.8, Fig. 1).");
+            throw new MmuPackageException(source, MmuPackageProblem.DescriptionTooDeep, $"{descriptionEntry.Path} is nested too deep; description.json must be at the top or in one root folder (paper §3.8, Fig. 1).");
         }
 
         var rootPrefix = root.Length == 0 ? string.Empty : root + "/";
         var outside = entries.Where(e => !e.Path.StartsWith(rootPrefix, StringComparison.Ordinal)).Select(e => e.Path).ToList();
         if (outside.Count > 0)
         {
-            throw new MmuPackageException(source, $"{string.Join(", ", outside)} lie outside the root folder '{root}'; with a root folder every file must be inside it (paper §3.8, Fig. 1 b, c).");
+            throw new MmuPackageException(source, MmuPackageProblem.FilesOutsideRootFolder, $"{string.Join(", ", outside)} lie outside the root folder '{root}'; with a root folder every file must be inside it (paper §3.8, Fig. 1 b, c).");
         }
 
         var contracts = entries.Where(e => ContractAssemblies.IsContractAssembly(e.Path)).Select(e => e.Path).ToList();
         if (contracts.Count > 0)
         {
-            throw new MmuPackageException(source, $"it carries its own copy of the contract assemblies ({string.Join(", ", contracts)}). " +
+            throw new MmuPackageException(source, MmuPackageProblem.BundlesContractAssemblies, $"it carries its own copy of the contract assemblies ({string.Join(", ", contracts)}). " +
                 $"The adapter supplies {string.Join(", ", ContractAssemblies.FileNames)}; a second copy would load the MMI types twice and the MMU could not be used. Remove them from the package.");
         }
 
@@ -398,7 +398,7 @@ public sealed class MmuPackage
         var validation = ManifestValidator.Validate(description);
         if (!validation.IsValid)
         {
-            throw new MmuPackageException(source, $"{descriptionEntry.Path} has errors: {string.Join("; ", validation.Errors)}.");
+            throw new MmuPackageException(source, MmuPackageProblem.InvalidManifest, $"{descriptionEntry.Path} has errors: {string.Join("; ", validation.Errors)}.");
         }
 
         description.ID = validation.Id;
@@ -410,7 +410,7 @@ public sealed class MmuPackage
     {
         if (entry.Length > MaxDescriptionBytes)
         {
-            throw new MmuPackageException(source, $"{entry.Path} is {entry.Length} bytes; a manifest may have at most {MaxDescriptionBytes} bytes.");
+            throw new MmuPackageException(source, MmuPackageProblem.DescriptionTooLarge, $"{entry.Path} is {entry.Length} bytes; a manifest may have at most {MaxDescriptionBytes} bytes.");
         }
 
         var sourceName = isZip ? $"{source}!/{entry.Location}" : entry.Location;
@@ -418,7 +418,7 @@ public sealed class MmuPackage
         // The length check above trusts the zip header; the bounded copy makes the limit hold for the real data too.
         using var limited = new MemoryStream();
         CopyAtMost(stream, limited, MaxDescriptionBytes,
-            () => new MmuPackageException(source, $"{entry.Path} is larger than {MaxDescriptionBytes} bytes; a manifest may have at most that."));
+            () => new MmuPackageException(source, MmuPackageProblem.DescriptionTooLarge, $"{entry.Path} is larger than {MaxDescriptionBytes} bytes; a manifest may have at most that."));
         limited.Position = 0;
         return Manifest.ReadMmuDescription(limited, sourceName);
     }
@@ -439,8 +439,8 @@ public sealed class MmuPackage
         return matches.Count switch
         {
             1 => matches[0],
-            0 => throw new MmuPackageException(source, $"AssemblyName '{assemblyName}' is not in the package. Files: {string.Join(", ", files.Select(f => f.RelativePath))}."),
-            _ => throw new MmuPackageException(source, $"AssemblyName '{assemblyName}' matches several files ({string.Join(", ", matches.Select(f => f.RelativePath))}); give its path below the package root."),
+            0 => throw new MmuPackageException(source, MmuPackageProblem.AssemblyMissing, $"AssemblyName '{assemblyName}' is not in the package. Files: {string.Join(", ", files.Select(f => f.RelativePath))}."),
+            _ => throw new MmuPackageException(source, MmuPackageProblem.AssemblyAmbiguous, $"AssemblyName '{assemblyName}' matches several files ({string.Join(", ", matches.Select(f => f.RelativePath))}); give its path below the package root."),
         };
     }
 

@@ -110,12 +110,12 @@ public static class MmuPackageWriter
                 var target = info.ResolveLinkTarget(returnFinalTarget: true);
                 if (target is null || !target.Exists || !target.FullName.StartsWith(prefix, StringComparison.Ordinal))
                 {
-                    throw new MmuPackageException(folder, $"'{relative}' is a link to '{info.LinkTarget}', outside the package; copy the file in instead.");
+                    throw new MmuPackageException(folder, MmuPackageProblem.LinkOutsidePackage, $"'{relative}' is a link to '{info.LinkTarget}', outside the package; copy the file in instead.");
                 }
 
                 if (target is DirectoryInfo)
                 {
-                    throw new MmuPackageException(folder, $"'{relative}' is a link to the folder '{info.LinkTarget}'; a package cannot hold folder links, copy the folder in instead.");
+                    throw new MmuPackageException(folder, MmuPackageProblem.LinkOutsidePackage, $"'{relative}' is a link to the folder '{info.LinkTarget}'; a package cannot hold folder links, copy the folder in instead.");
                 }
 
                 location = target.FullName;

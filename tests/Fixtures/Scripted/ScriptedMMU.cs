@@ -17,6 +17,7 @@ public sealed class ScriptedMMU : MMUBase
     private int _throwAtStep = -1;
     private int _sleepMs;
     private bool _ended;
+    private int _doSteps;
 
     public override MBoolResponse Initialize(MAvatarDescription avatarDescription, Dictionary<string, string> properties)
     {
@@ -58,6 +59,7 @@ public sealed class ScriptedMMU : MMUBase
         }
 
         _step++;
+        Interlocked.Increment(ref _doSteps);
         if (_step == _throwAtStep)
         {
             throw new InvalidOperationException($"scripted DoStep failure at step {_step}");
@@ -118,12 +120,36 @@ public sealed class ScriptedMMU : MMUBase
             case "sleep":
                 Thread.Sleep(Int(parameters, "ms", 0));
                 return new() { ["slept"] = "true" };
+            case "waitForFile":
+                // Holds the MMU busy until the test creates the file (at most a minute, so a failed test cannot hang the run);
+                // "<path>.started" tells the test that the call has reached the MMU.
+                File.WriteAllText(parameters["path"] + ".started", "");
+                var deadline = DateTime.UtcNow.AddMinutes(1);
+                while (!File.Exists(parameters["path"]) && DateTime.UtcNow < deadline)
+                {
+                    Thread.Sleep(10);
+                }
+
+                return new() { ["released"] = File.Exists(parameters["path"]).ToString() };
+            case "mutateScene":
+                // What a careless MMU does: change the object it was handed.
+                var target = SceneAccess.GetSceneObjectByID(parameters["id"]);
+                target.Transform.Position.X += 100;
+                target.Name = "mutated";
+                return new() { ["x"] = target.Transform.Position.X.ToString(CultureInfo.InvariantCulture) };
+            case "readScene":
+                var read = SceneAccess.GetSceneObjectByID(parameters["id"]);
+                return new() { ["x"] = read.Transform.Position.X.ToString(CultureInfo.InvariantCulture), ["name"] = read.Name };
+            case "log":
+                MMICSharp.Adapter.Logger.Log(Enum.Parse<MMICSharp.Adapter.Log_level>(parameters["level"]), parameters["text"]);
+                return new() { ["logged"] = "true" };
             case "describe":
                 return new()
                 {
                     ["id"] = ID,
                     ["name"] = Name,
                     ["step"] = _step.ToString(CultureInfo.InvariantCulture),
+                    ["doSteps"] = Volatile.Read(ref _doSteps).ToString(CultureInfo.InvariantCulture),
                     ["sceneObjects"] = SceneAccess.GetSceneObjects().Count.ToString(CultureInfo.InvariantCulture),
                     ["sceneObjectNames"] = string.Join(",", SceneAccess.GetSceneObjects().Select(o => o.Name).Order()),
                     ["skeleton"] = SkeletonAccess?.GetType().Name ?? "none",

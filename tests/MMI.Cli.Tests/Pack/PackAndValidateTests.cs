@@ -271,11 +271,11 @@ public sealed class PackAndValidateTests : IDisposable
     }
 
     [Fact]
-    public void The_load_test_removes_its_copies()
+    public async Task The_load_test_removes_its_copies()
     {
         var work = temp.Combine("work");
 
-        var problems = LoadTest.Run(temp.CopyFixture("FailingLifecycle", "ThrowingInitialize"), TimeSpan.FromSeconds(10), work);
+        var problems = await LoadTest.RunAsync(temp.CopyFixture("FailingLifecycle", "ThrowingInitialize"), TimeSpan.FromSeconds(10), work);
 
         Assert.Contains("load test, Initialize:", Assert.Single(problems).Message);
         Assert.False(Directory.Exists(work));

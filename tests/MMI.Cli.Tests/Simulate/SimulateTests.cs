@@ -23,7 +23,7 @@ public sealed class SimulateTests
         const double dt = 1.0 / 30;
         var properties = new Dictionary<string, string> { ["Response"] = response };
 
-        var local = InProcessSimulator.Run(new SimulateOptions(root, properties, 20, dt), NullLogger.Instance);
+        var local = await InProcessSimulator.RunAsync(new SimulateOptions(root, properties, 20, dt), NullLogger.Instance);
         Assert.True(local.Ended, local.Error);
 
         await using var host = AdapterHost.Start(new AdapterOptions { Address = new("127.0.0.1", 0), MmuRoots = [root], RescanInterval = TimeSpan.Zero, Register = false });
@@ -94,13 +94,13 @@ public sealed class SimulateTests
     }
 
     [Fact]
-    public void A_zip_package_is_simulated_too_and_frame_zero_is_the_initial_posture()
+    public async Task A_zip_package_is_simulated_too_and_frame_zero_is_the_initial_posture()
     {
         using var temp = new TempFolder();
         var folder = temp.CopyNodAndShake();
         var zip = temp.Combine("NodAndShake.zip");
         System.IO.Compression.ZipFile.CreateFromDirectory(folder, zip);
-        var outcome = InProcessSimulator.Run(new SimulateOptions(zip, Nod, 20, 1.0 / 30), NullLogger.Instance);
+        var outcome = await InProcessSimulator.RunAsync(new SimulateOptions(zip, Nod, 20, 1.0 / 30), NullLogger.Instance);
         Assert.True(outcome.Ended, outcome.Error);
         var skeleton = new IntermediateSkeleton();
         skeleton.InitializeAnthropometry(DefaultAvatar.Create(InProcessSimulator.AvatarId));
@@ -120,12 +120,12 @@ public sealed class SimulateTests
     }
 
     [Fact]
-    public void Init_properties_reach_initialize_inverse_logic_turns_the_nod_into_a_shake()
+    public async Task Init_properties_reach_initialize_inverse_logic_turns_the_nod_into_a_shake()
     {
         using var temp = new TempFolder();
         var package = temp.CopyNodAndShake();
-        var inverted = InProcessSimulator.Run(new SimulateOptions(package, Nod, 20, 1.0 / 30, InitializeProperties: new Dictionary<string, string> { ["inverseLogic"] = "true" }), NullLogger.Instance);
-        var shake = InProcessSimulator.Run(new SimulateOptions(package, new Dictionary<string, string> { ["Response"] = "0" }, 20, 1.0 / 30), NullLogger.Instance);
+        var inverted = await InProcessSimulator.RunAsync(new SimulateOptions(package, Nod, 20, 1.0 / 30, InitializeProperties: new Dictionary<string, string> { ["inverseLogic"] = "true" }), NullLogger.Instance);
+        var shake = await InProcessSimulator.RunAsync(new SimulateOptions(package, new Dictionary<string, string> { ["Response"] = "0" }, 20, 1.0 / 30), NullLogger.Instance);
         Assert.True(inverted.Ended, inverted.Error);
         Assert.Equal(shake.Recording.Frames.Select(f => f.PostureData), inverted.Recording.Frames.Select(f => f.PostureData));
     }

@@ -71,6 +71,17 @@ public sealed class CatalogTests
         Assert.Equal(PackageProblemKind.Skipped, problems["PythonMmu"].Kind);
         Assert.Contains("Python", problems["PythonMmu"].Reason);
         Assert.All(problems.Where(p => p.Key != "PythonMmu"), p => Assert.Equal(PackageProblemKind.Broken, p.Value.Kind));
+        Assert.Equal(
+            new Dictionary<string, PackageProblemCode>
+            {
+                ["BadJson"] = PackageProblemCode.InvalidPackage,
+                ["BundlesContract"] = PackageProblemCode.InvalidPackage,
+                ["MissingDll"] = PackageProblemCode.InvalidPackage,
+                ["NoMmuClass"] = PackageProblemCode.NoMmuClass,
+                ["PythonMmu"] = PackageProblemCode.LanguageNotServed,
+                ["ThrowingConstructor"] = PackageProblemCode.ConstructorFailed,
+            },
+            problems.ToDictionary(p => p.Key, p => p.Value.Code));
     }
 
     [Fact]

@@ -11,8 +11,11 @@ internal static class FixturePackages
     public const string PrivateDependency = "PrivateDependency";
     public const string ThrowingConstructor = "ThrowingConstructor";
     public const string BundlesContract = "BundlesContract";
+    public const string HangingConstructor = "HangingConstructor";
 
     public static string ScriptedId => IdOf(Scripted);
+
+    public static string HangingConstructorId => IdOf(HangingConstructor);
 
     public static string Built => Path.Combine(RepositoryPaths.Artifacts, "fixtures", "mmus");
 

@@ -19,7 +19,7 @@ internal sealed class RunningAdapter : IAsyncDisposable
 
     public TempRoot? Root { get; }
 
-    public static RunningAdapter Start(TempRoot root, Func<AdapterOptions, AdapterOptions>? configure = null)
+    public static RunningAdapter Start(TempRoot root, Func<AdapterOptions, AdapterOptions>? configure = null, Microsoft.Extensions.Logging.ILoggerFactory? loggers = null)
     {
         var options = new AdapterOptions
         {
@@ -27,7 +27,7 @@ internal sealed class RunningAdapter : IAsyncDisposable
             MmuRoots = [root.Path],
             RescanInterval = TimeSpan.Zero,
         };
-        return new RunningAdapter(AdapterHost.Start(configure?.Invoke(options) ?? options), root);
+        return new RunningAdapter(AdapterHost.Start(configure?.Invoke(options) ?? options, loggers), root);
     }
 
     public static RunningAdapter StartWith(params string[] packages) => Start(FixturePackages.CreateRoot(packages));

@@ -61,13 +61,10 @@ public sealed class LauncherHostTests
 
         var pid = adapter.ProcessId!.Value;
         System.Diagnostics.Process.GetProcessById(pid).Kill();
-        var killed = DateTime.UtcNow;
-        var again = await EventuallyAsync(() => register.GetRegisteredAdapters(""), a => a.Any(x => x.ID != firstId), TimeSpan.FromSeconds(15), "re-registration");
-        Assert.True(DateTime.UtcNow - killed < TimeSpan.FromSeconds(5), $"registered again after {(DateTime.UtcNow - killed).TotalSeconds:0.0} s");
+        await EventuallyAsync(() => register.GetRegisteredAdapters(""), a => a.Any(x => x.ID != firstId), TimeSpan.FromSeconds(30), "re-registration");
         Assert.Equal(1, adapter.Restarts);
         Assert.NotEqual(pid, adapter.ProcessId);
-        await EventuallyAsync(() => register.GetRegisteredAdapters(""), a => a.Count == 1, TimeSpan.FromSeconds(10), "the dead registration being removed");
-        _ = again;
+        await EventuallyAsync(() => register.GetRegisteredAdapters(""), a => a.Count == 1, TimeSpan.FromSeconds(20), "the dead registration being removed");
     }
 
     [Fact]

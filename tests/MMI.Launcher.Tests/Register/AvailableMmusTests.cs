@@ -1,3 +1,4 @@
+using MMI.Tests;
 using System.Diagnostics;
 using MMI.Launcher.Tests.Register.Support;
 using MMICSharp.Common.Communication;

@@ -1,3 +1,4 @@
+using MMI.Tests;
 using MMI.Launcher.Tests.Register.Support;
 using Microsoft.Extensions.Logging;
 using MMILauncher.Register;

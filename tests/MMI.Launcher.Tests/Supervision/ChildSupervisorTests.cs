@@ -124,3 +124,48 @@ public sealed class ChildSupervisorTests : IDisposable
         return new StreamReader(stream).ReadToEnd();
     }
 }
+
+/// <summary>Runs alone, because it counts the open file descriptors of the test process.</summary>
+[CollectionDefinition(nameof(FileDescriptorCount), DisableParallelization = true)]
+public sealed class FileDescriptorCount;
+
+/// <summary>A supervisor that restarts a child many times must give each exited process back.</summary>
+[Collection(nameof(FileDescriptorCount))]
+public sealed class ChildSupervisorRestartTests : IDisposable
+{
+    private readonly EnvironmentLayout _environment = new EnvironmentLayout(Path.Combine(Path.GetTempPath(), "mmi-launcher-tests", Guid.NewGuid().ToString("N"))).EnsureCreated();
+
+    public void Dispose() => Directory.Delete(_environment.Root, recursive: true);
+
+    [Fact]
+    public async Task Restarting_a_child_many_times_leaves_no_process_handle_or_pipe_open()
+    {
+        const int restarts = 40;
+        var folder = Path.Combine(_environment.Adapters, "Crasher");
+        Directory.CreateDirectory(folder);
+        File.WriteAllText(Path.Combine(folder, "run.sh"), "exit 1\n");
+        File.WriteAllText(Path.Combine(folder, "description.json"),
+            """{ "Name": "Crasher", "ID": "test:Crasher/1", "Language": "C#", "ExecutableName": "run.sh", "Author": "t", "Version": "1" }""");
+        var policy = new SupervisionPolicy
+        {
+            FirstRestartDelay = TimeSpan.FromMilliseconds(1),
+            MaxRestartDelay = TimeSpan.FromMilliseconds(5),
+            CrashLoopLimit = restarts * 10,
+            CrashLoopWindow = TimeSpan.FromMinutes(10),
+            StopTimeout = TimeSpan.FromSeconds(1),
+        };
+        var before = OpenFileDescriptors();
+        await using (var child = new ChildSupervisor(ExecutableEntry.Read(folder, ExecutableKind.Adapter), _environment, new MIPAddress("127.0.0.1", 9009),
+            new PortAllocator(System.Net.IPAddress.Loopback, 21000, 21999), policy, NullLogger.Instance))
+        {
+            child.Start();
+            await MMI.Tests.Eventually.HoldsAsync(() => child.Restarts >= restarts, TimeSpan.FromSeconds(120), $"the child was restarted {restarts} times");
+            await child.StopAsync();
+        }
+
+        var after = OpenFileDescriptors();
+        Assert.True(after - before < restarts / 4, $"{after - before} more file descriptors are open after {restarts} restarts ({before} before, {after} after)");
+    }
+
+    private static int OpenFileDescriptors() => Directory.GetFiles("/proc/self/fd").Length;
+}

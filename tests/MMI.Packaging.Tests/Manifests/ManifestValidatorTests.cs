@@ -322,8 +322,22 @@ public class ManifestValidatorTests
     [Fact]
     public void Diagnostics_print_severity_field_and_message()
     {
-        Assert.Equal("error Name: x", new ManifestDiagnostic(ManifestSeverity.Error, "Name", "x").ToString());
-        Assert.Equal("warning ID: y", new ManifestDiagnostic(ManifestSeverity.Warning, "ID", "y").ToString());
+        Assert.Equal("error Name: x", new ManifestDiagnostic(ManifestSeverity.Error, ManifestRule.RequiredFieldMissing, "Name", "x").ToString());
+        Assert.Equal("warning ID: y", new ManifestDiagnostic(ManifestSeverity.Warning, ManifestRule.IdIsGuid, "ID", "y").ToString());
+    }
+
+    [Theory]
+    [InlineData("""{ "Name": "R", "ID": "", "AssemblyName": "R.dll", "Language": "C#", "MotionType": "Pose/Reach", "Author": "a", "Version": "1" }""", "ID", ManifestRule.RequiredFieldMissing)]
+    [InlineData("""{ "Name": "R", "ID": "0b4bde0b-8a61-4bb7-b6b9-3e2e0b2ab2d2", "AssemblyName": "R.dll", "Language": "C#", "MotionType": "Pose/Reach", "Author": "a", "Version": "1" }""", "ID", ManifestRule.IdIsGuid)]
+    [InlineData("""{ "Name": "R", "ID": "example.com:R/1", "AssemblyName": "R", "Language": "C#", "MotionType": "Pose/Reach", "Author": "a", "Version": "1" }""", "AssemblyName", ManifestRule.FileNameWithoutExtension)]
+    [InlineData("""{ "Name": "R", "ID": "example.com:R/1", "AssemblyName": "../R.dll", "Language": "C#", "MotionType": "Pose/Reach", "Author": "a", "Version": "1" }""", "AssemblyName", ManifestRule.InvalidFilePath)]
+    [InlineData("""{ "Name": "R", "ID": "example.com:R/1", "AssemblyName": "R.dll", "Language": "Fortran", "MotionType": "Pose/Reach", "Author": "a", "Version": "1" }""", "Language", ManifestRule.UnknownLanguage)]
+    [InlineData("""{ "Name": "R", "ID": "example.com:R/1", "AssemblyName": "R.dll", "Language": "C#", "MotionType": "Pose/Reach", "Author": "a", "Version": "1", "Parameters": [ { "Name": "Hand", "Type": "{Left,Left}", "Required": true } ] }""", "Parameters[0].Type", ManifestRule.MalformedEnumeration)]
+    public void Every_finding_names_its_rule_and_field_so_programs_need_not_read_the_message(string json, string field, ManifestRule rule)
+    {
+        var result = ManifestValidator.Validate(Manifest.ParseMmuDescription(json));
+
+        Assert.Contains(result.Diagnostics, d => d.Rule == rule && d.Field == field);
     }
 
     [Fact]

@@ -37,6 +37,7 @@ public sealed class MmuPackageRefusalTests : IDisposable
         var e = Refused(zip, reason);
 
         Assert.Contains(entry, e.Message);
+        Assert.Equal(MmuPackageProblem.InvalidEntryName, e.Problem);
     }
 
     [Fact]
@@ -53,8 +54,8 @@ public sealed class MmuPackageRefusalTests : IDisposable
     [Fact]
     public void No_description_is_refused()
     {
-        Refused(scratch.Zip("none.zip", [("ReachMMU/ReachMMU.dll", Dll("x"))]), "contains no description.json");
-        Refused(scratch.Tree("none", [("ReachMMU.dll", Dll("x"))]), "contains no description.json");
+        Assert.Equal(MmuPackageProblem.NoDescription, Refused(scratch.Zip("none.zip", [("ReachMMU/ReachMMU.dll", Dll("x"))]), "contains no description.json").Problem);
+        Assert.Equal(MmuPackageProblem.NoDescription, Refused(scratch.Tree("none", [("ReachMMU.dll", Dll("x"))]), "contains no description.json").Problem);
     }
 
     [Fact]
@@ -68,6 +69,7 @@ public sealed class MmuPackageRefusalTests : IDisposable
         ]);
 
         var e = Refused(zip, "2 description.json files");
+        Assert.Equal(MmuPackageProblem.SeveralDescriptions, e.Problem);
 
         Assert.Contains("ReachMMU/user/Description.JSON", e.Message);
     }
@@ -101,6 +103,7 @@ public sealed class MmuPackageRefusalTests : IDisposable
         var zip = scratch.Zip("missing.zip", [("ReachMMU/description.json", Json(Description())), ("ReachMMU/Other.dll", Dll("x"))]);
 
         var e = Refused(zip, "AssemblyName 'ReachMMU.dll' is not in the package");
+        Assert.Equal(MmuPackageProblem.AssemblyMissing, e.Problem);
 
         Assert.Contains("Other.dll", e.Message);
     }

@@ -1,3 +1,4 @@
+using MMI.Tests;
 using System.Net;
 using MMICSharp.Clients;
 using Microsoft.Extensions.Logging;

@@ -1,9 +1,9 @@
 using System.Collections.Concurrent;
 using Microsoft.Extensions.Logging;
 
-namespace MMI.Launcher.Tests.Register.Support;
+namespace MMI.Tests;
 
-/// <summary>Keeps every log line of the loggers it creates, so tests can check what the register logged.</summary>
+/// <summary>Keeps every log line of the loggers it creates, so tests can check what was logged.</summary>
 internal sealed class ListLoggerProvider : ILoggerProvider
 {
     private readonly ConcurrentQueue<LogLine> _lines = new();
@@ -30,29 +30,4 @@ internal sealed class ListLoggerProvider : ILoggerProvider
         public void Log<TState>(LogLevel logLevel, EventId eventId, TState state, Exception? exception, Func<TState, Exception?, string> formatter) =>
             owner._lines.Enqueue(new LogLine(category, logLevel, formatter(state, exception)));
     }
-}
-
-internal static class Eventually
-{
-    /// <summary>Polls <paramref name="condition"/> every 20 ms until it holds; fails the test with <paramref name="what"/> after <paramref name="within"/>.</summary>
-    public static async Task HoldsAsync(Func<Task<bool>> condition, TimeSpan within, string what)
-    {
-        var deadline = DateTime.UtcNow + within;
-        while (true)
-        {
-            if (await condition())
-            {
-                return;
-            }
-
-            if (DateTime.UtcNow > deadline)
-            {
-                Assert.Fail($"Within {within.TotalSeconds:0.#} s: {what}");
-            }
-
-            await Task.Delay(20);
-        }
-    }
-
-    public static Task HoldsAsync(Func<bool> condition, TimeSpan within, string what) => HoldsAsync(() => Task.FromResult(condition()), within, what);
 }
