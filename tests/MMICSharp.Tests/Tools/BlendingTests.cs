@@ -159,6 +159,59 @@ public class BlendingTests
         Assert.Equal(1f, BlendingMask.All[MJointType.Root].RotationWeight);
     }
 
+    [Theory]
+    [InlineData(0.0)]
+    [InlineData(1.0)]
+    [InlineData(0.5)]
+    [InlineData(0.25)]
+    public void Joint_weights_give_the_blend_property_result_bit_for_bit(double weight)
+    {
+        var (skeleton, from, to) = Setup();
+        var factors = new Dictionary<MJointType, double> { [MJointType.Root] = 0.5, [MJointType.LeftElbow] = 0.25, [MJointType.RightKnee] = 0, [MJointType.S1L5Joint] = 0.75 };
+        var properties = factors.ToDictionary(p => p.Key, p => new BlendProperty((float)p.Value, (float)p.Value));
+
+        var numeric = Blending.PerformBlend(skeleton, from, to, weight, factors).PostureData!;
+        var masked = Blending.PerformBlend(skeleton, from, to, (float)weight, properties).PostureData!;
+
+        Assert.Equal(masked, numeric);
+    }
+
+    [Fact]
+    public void Joint_weights_scale_rotation_and_translation_and_missing_joints_follow_fully()
+    {
+        var (skeleton, from, to) = Setup();
+        var factors = new Dictionary<MJointType, double> { [MJointType.LeftElbow] = 0.5, [MJointType.RightKnee] = 0, [MJointType.Root] = 0.5 };
+        var result = Blending.PerformBlend(skeleton, from, to, 1.0, factors).PostureData!;
+
+        MathAssert.Near(MQuaternionExtensions.FromEuler(new MVector3(0, 0, 30)), Read(result, LeftElbowRotation), 1e-9);
+        Assert.Equal(from.PostureData!.Skip(RightKneeRotation).Take(4), result.Skip(RightKneeRotation).Take(4));
+        Assert.Equal([2.0, 0, -1], result.Take(3));
+        // S1L5 is not in the map, so it follows the blend fully.
+        Assert.Equal(to.PostureData![S1L5Translation], result[S1L5Translation]);
+    }
+
+    [Fact]
+    public void Null_joint_weights_blend_everything_like_a_null_mask()
+    {
+        var (skeleton, from, to) = Setup();
+        var numeric = Blending.PerformBlend(skeleton, from, to, 0.5, null).PostureData!;
+        var masked = Blending.PerformBlend(skeleton, from, to, 0.5f, blendingMask: null).PostureData!;
+        Assert.Equal(masked, numeric);
+    }
+
+    [Theory]
+    [InlineData(double.NaN, 1.0)]
+    [InlineData(double.PositiveInfinity, 1.0)]
+    [InlineData(0.5, double.NaN)]
+    [InlineData(0.5, double.NegativeInfinity)]
+    [InlineData(1e300, 1.0)]
+    public void Non_finite_weights_or_factors_are_refused(double weight, double factor)
+    {
+        var (skeleton, from, to) = Setup();
+        var error = Assert.Throws<ArgumentException>(() => Blending.PerformBlend(skeleton, from, to, weight, new Dictionary<MJointType, double> { [MJointType.LeftElbow] = factor }));
+        Assert.Contains("finite", error.Message, StringComparison.Ordinal);
+    }
+
     [Fact]
     public void Null_arguments_are_rejected()
     {

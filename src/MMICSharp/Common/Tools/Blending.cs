@@ -55,6 +55,50 @@ public static class Blending
         });
     }
 
+    /// <summary>Blend with one weight factor per joint, for callers whose masks are plain numbers (such as the
+    /// <c>map&lt;MJointType, double&gt;</c> of <see cref="MPostureBlendingService"/> and <see cref="MBlendingService"/>):
+    /// per joint, the rotation is slerped and the translation (the root's included) lerped by
+    /// <c>weight × jointWeights[joint]</c>. Joints missing from the map, or all joints when it is null, use factor 1.</summary>
+    /// <param name="skeleton">A skeleton that knows <c>from.AvatarID</c>.</param>
+    /// <param name="from">Posture at weight 0.</param>
+    /// <param name="to">Posture at weight 1 (read as belonging to <c>from.AvatarID</c>).</param>
+    /// <param name="weight">Blend weight (0 = from, 1 = to); not clamped, so values outside [0, 1] extrapolate.</param>
+    /// <param name="jointWeights">Per-joint factors (1 = follow the blend fully, 0 = keep <paramref name="from"/>); null
+    /// blends every joint.</param>
+    /// <returns>New posture values of the blended posture for <c>from.AvatarID</c>.</returns>
+    /// <exception cref="ArgumentException">A null argument, an unknown avatar, too short PostureData, or a weight or
+    /// factor that is NaN or infinite.</exception>
+    /// <remarks>The effective weight <c>weight × factor</c> is computed in double precision and then rounded once to
+    /// single precision, the precision <see cref="MQuaternionExtensions.Slerp"/> and <see cref="MVector3Extensions.Lerp"/>
+    /// take. So for weights and factors that are exact in single precision the result is bit for bit the one of the
+    /// <see cref="BlendProperty"/> overload with <c>new BlendProperty(factor, factor)</c> per joint; effective weights of
+    /// exactly 0 and 1 keep the input values bit for bit.</remarks>
+    public static MAvatarPostureValues PerformBlend(IntermediateSkeleton skeleton, MAvatarPostureValues from, MAvatarPostureValues to, double weight, IReadOnlyDictionary<MJointType, double>? jointWeights)
+    {
+        if (!double.IsFinite(weight) || System.Math.Abs(weight) > float.MaxValue)
+        {
+            throw new ArgumentException($"The blend weight must be a finite number; got {weight}.", nameof(weight));
+        }
+
+        if (jointWeights != null)
+        {
+            foreach (var (joint, factor) in jointWeights)
+            {
+                if (!double.IsFinite(factor) || System.Math.Abs(weight * factor) > float.MaxValue)
+                {
+                    throw new ArgumentException($"The weight of joint {joint} must be a finite number; got {factor}.", nameof(jointWeights));
+                }
+            }
+        }
+
+        return Blend(skeleton, from, to, joint =>
+        {
+            var factor = jointWeights != null && jointWeights.TryGetValue(joint.Type, out var value) ? value : 1.0;
+            var effective = (float)(weight * factor);
+            return (effective, effective);
+        });
+    }
+
     private static MAvatarPostureValues Blend(
         IntermediateSkeleton skeleton,
         MAvatarPostureValues from,
