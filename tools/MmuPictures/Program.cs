@@ -33,4 +33,26 @@ nodShake.SetAction(parse => NodShakePicture.Render(
     parse.GetValue(nodShakeOut)!, parse.GetValue(fpsOption), parse.GetValue(widthOption), parse.GetValue(heightOption)));
 root.Subcommands.Add(nodShake);
 
+var graspsOut = new Option<FileInfo>("--out")
+{
+    Description = "PNG file to write.",
+    DefaultValueFactory = _ => new FileInfo(Path.Combine("docs", "images", "grasps.png")),
+};
+var graspsWidth = new Option<int>("--width")
+{
+    Description = "Width of the picture in pixels.",
+    DefaultValueFactory = _ => 1500,
+};
+var graspsHeight = new Option<int>("--height")
+{
+    Description = "Height of the picture in pixels.",
+    DefaultValueFactory = _ => 2400,
+};
+var grasps = new Command("grasps", "Hands of the grasp pose service's best candidates on a box, a tilted box, a bottle, a crate (both hands) and a ball.");
+grasps.Options.Add(graspsOut);
+grasps.Options.Add(graspsWidth);
+grasps.Options.Add(graspsHeight);
+grasps.SetAction(parse => GraspPicture.Render(parse.GetValue(graspsOut)!, parse.GetValue(graspsWidth), parse.GetValue(graspsHeight)));
+root.Subcommands.Add(grasps);
+
 return root.Parse(args).Invoke();

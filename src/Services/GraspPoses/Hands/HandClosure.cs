@@ -16,7 +16,7 @@ namespace MMIServices.GraspPoses;
 /// <see cref="HandModel.FingerRadius"/>. All three joints of a finger bend together, each toward its limit (fingers
 /// 85°, 95°, 65°; thumb 50°, 50°, 70°, proximal to distal). When a bone touches the object, it and the joints before it
 /// stop and the joints after it go on bending, so the finger wraps around edges and curved surfaces; a finger that
-/// touches nothing closes fully. Contacts are found to about a micrometre. The object's shape comes from its collider
+/// touches nothing closes fully. Contacts are located to a few hundredths of a millimetre. The object's shape comes from its collider
 /// (boxes, cylinders, spheres, capsules; mesh colliders by their bounds). Fingers do not collide with each other or
 /// with the palm.</para>
 /// <para>A finger that is already inside the object in the open hand (the hand was placed into the object) stays
@@ -24,9 +24,11 @@ namespace MMIServices.GraspPoses;
 /// </remarks>
 public static class HandClosure
 {
-    // Each bending step moves every active joint by 1/30 of its range; a contact is then located by bisection.
-    private const int Steps = 30;
-    private const int BisectionSteps = 16;
+    // Each bending step moves every active joint by 1/18 of its range (at most 5.3°, under a centimetre at a fingertip):
+    // to pass through an object between two steps a finger would have to move more than its own thickness (1.7 cm) plus
+    // the object's. A contact is then located by bisection to 1/4096 of a step.
+    private const int Steps = 18;
+    private const int BisectionSteps = 12;
 
     /// <summary>Closes the hand of an avatar in a posture around a scene object.</summary>
     /// <param name="avatar">The avatar's description (segment lengths, joint offsets).</param>

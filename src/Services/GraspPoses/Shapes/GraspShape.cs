@@ -12,8 +12,9 @@ namespace MMIServices.GraspPoses;
 /// </summary>
 internal abstract class GraspShape
 {
-    // Golden-section steps for the closest point of a segment: the bracket shrinks to 0.618^32 ≈ 2e-7 of the segment.
-    private const int SegmentSearchSteps = 32;
+    // Golden-section steps for the closest point of a segment: the bracket shrinks to 0.618^16 ≈ 0.0005 of the segment,
+    // a few hundredths of a millimetre on a finger bone, far inside the finger's radius.
+    private const int SegmentSearchSteps = 16;
     private static readonly double InverseGolden = (Math.Sqrt(5) - 1) / 2;
 
     protected GraspShape(Vector3D centre, string description)
