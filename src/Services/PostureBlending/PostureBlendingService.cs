@@ -217,16 +217,16 @@ public sealed class PostureBlendingService : ServiceBase, MPostureBlendingServic
         }
     }
 
-    private SkeletonLayout Check(MAvatarPostureValues start, MAvatarPostureValues target)
+    private SkeletonLayout Check(MAvatarPostureValues startPosture, MAvatarPostureValues targetPosture)
     {
-        Require.PostureValues(start, "startPosture");
-        Require.PostureValues(target, "targetPosture");
-        if (!string.Equals(start.AvatarID, target.AvatarID, StringComparison.Ordinal))
+        Require.PostureValues(startPosture, nameof(startPosture));
+        Require.PostureValues(targetPosture, nameof(targetPosture));
+        if (!string.Equals(startPosture.AvatarID, targetPosture.AvatarID, StringComparison.Ordinal))
         {
-            throw new ArgumentException($"startPosture is of avatar '{start.AvatarID}' and targetPosture of avatar '{target.AvatarID}'; a blend needs two postures of one avatar.", nameof(target));
+            throw new ArgumentException($"startPosture is of avatar '{startPosture.AvatarID}' and targetPosture of avatar '{targetPosture.AvatarID}'; a blend needs two postures of one avatar.", nameof(targetPosture));
         }
 
-        foreach (var (posture, name) in new[] { (start, "startPosture"), (target, "targetPosture") })
+        foreach (var (posture, name) in new[] { (startPosture, nameof(startPosture)), (targetPosture, nameof(targetPosture)) })
         {
             if (posture.PartialJointList is { Count: > 0 })
             {
@@ -234,18 +234,18 @@ public sealed class PostureBlendingService : ServiceBase, MPostureBlendingServic
             }
         }
 
-        if (start.PostureData.Count != target.PostureData.Count)
+        if (startPosture.PostureData.Count != targetPosture.PostureData.Count)
         {
             throw new ArgumentException(string.Create(CultureInfo.InvariantCulture,
-                $"startPosture has {start.PostureData.Count} PostureData values and targetPosture {target.PostureData.Count}; both must have the same length."), nameof(target));
+                $"startPosture has {startPosture.PostureData.Count} PostureData values and targetPosture {targetPosture.PostureData.Count}; both must have the same length."), nameof(targetPosture));
         }
 
-        var layout = _layouts.GetValueOrDefault(start.AvatarID) ?? _defaultLayout;
-        if (start.PostureData.Count != layout.ChannelCount)
+        var layout = _layouts.GetValueOrDefault(startPosture.AvatarID) ?? _defaultLayout;
+        if (startPosture.PostureData.Count != layout.ChannelCount)
         {
             throw new ArgumentException(string.Create(CultureInfo.InvariantCulture,
-                $"The postures of avatar '{start.AvatarID}' have {start.PostureData.Count} PostureData values, but {layout.Source} has {layout.ChannelCount}; for another skeleton, call Setup with the avatar's description first."),
-                nameof(start));
+                $"The postures of avatar '{startPosture.AvatarID}' have {startPosture.PostureData.Count} PostureData values, but {layout.Source} has {layout.ChannelCount}; for another skeleton, call Setup with the avatar's description first."),
+                nameof(startPosture));
         }
 
         return layout;

@@ -37,8 +37,9 @@ public static class HandClosure
     /// <param name="hand">Which hand.</param>
     /// <param name="sceneObject">The object; it needs a collider.</param>
     /// <returns>The finger rotations and where the fingertips end up.</returns>
-    /// <exception cref="ArgumentException">A null or malformed argument, a posture of another avatar or length, an
-    /// object without a supported collider.</exception>
+    /// <exception cref="ArgumentException">A null or malformed argument, a partial posture or one whose length is not
+    /// the description's, an object without a supported collider.</exception>
+    /// <remarks>The posture is read in the layout of <paramref name="avatar"/> whatever its AvatarID.</remarks>
     public static HandClosureResult Close(MAvatarDescription avatar, MAvatarPostureValues posture, HandSide hand, MSceneObject sceneObject)
     {
         var model = HandModel.Create(avatar, hand);
@@ -122,7 +123,8 @@ public static class HandClosure
         hand.FingerPoints(finger, wristPosition, wristRotation, angles, translations, points);
 
         // A finger whose whole reach stays clear of the object closes fully without a collision test.
-        if (shape.SignedDistance(points[0]) > chain.Length + radius)
+        var reach = chain.Length + (translations?.Sum(t => t.Length) ?? 0);
+        if (shape.SignedDistance(points[0]) > reach + radius)
         {
             return ([.. chain.Limits], false, false);
         }

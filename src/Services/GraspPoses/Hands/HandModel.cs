@@ -77,7 +77,7 @@ public sealed class HandModel
     /// <summary>Width of the palm across the knuckles including the finger flesh, in metres.</summary>
     public double PalmWidth { get; }
 
-    /// <summary>Longest of the four fingers, knuckle to tip, in metres.</summary>
+    /// <summary>Longest of the four fingers, knuckle to tip along its bones, in metres.</summary>
     public double FingerLength { get; }
 
     /// <summary>Distance from the plane of the hand's joints to the palm surface, in metres.</summary>
@@ -168,7 +168,7 @@ public sealed class HandModel
                 [.. chain.Select(j => QuaternionD.From(j.OffsetRotation))],
                 axes,
                 [.. limits.Select(d => d * Math.PI / 180)],
-                Vector3D.Distance(Vector3D.From(chain[^1].GlobalPosition), Vector3D.From(chain[0].GlobalPosition)));
+                chain.Skip(1).Sum(j => Vector3D.From(j.OffsetPosition).Length));
         }
 
         var handLength = Vector3D.Distance(Vector3D.From(chainJoints[2][^1].GlobalPosition), wristPosition);
@@ -247,7 +247,8 @@ internal sealed class FingerChain
     /// <summary>Largest flexion of the three flexing joints, radians.</summary>
     public double[] Limits { get; }
 
-    /// <summary>First joint to tip in the zero posture, metres.</summary>
+    /// <summary>Sum of the three bone lengths, first joint to tip (metres): no point of the finger, however bent, is
+    /// farther than this from its first joint.</summary>
     public double Length { get; }
 
     /// <summary>The local rotation of a flexing joint bent by <paramref name="radians"/>.</summary>
