@@ -22,7 +22,8 @@ namespace MMIServices.GraspPoses;
 /// <para><b>Arguments.</b> <c>handType</c> names the hand: <c>LeftWrist</c> or <c>RightWrist</c>, or any finger joint of
 /// that hand (<see cref="HandSides.FromJointType"/>); other values are refused. <c>repositionHand</c> true moves the
 /// hand to grasps on the object; false keeps the wrist where <c>posture</c> has it and only closes the fingers.
-/// <c>posture</c> gives the avatar's current posture, which places the hand and orders the candidates.</para>
+/// <c>posture</c> gives the avatar's current posture, which places the hand and orders the candidates. The object's
+/// <c>Transform</c> is its world pose, as MOSIM's engines send it (also when <c>Transform.Parent</c> is set).</para>
 /// <para><b>Avatars.</b> <see cref="Setup"/> with an avatar's description makes the service use its real proportions.
 /// Without Setup an avatar is taken to be a standard adult of <see cref="DefaultAvatar.DefaultBodyHeight"/> m
 /// (<see cref="DefaultAvatar.Create"/>), so its hand size and current wrist are approximate.</para>
