@@ -318,9 +318,11 @@ public sealed class IKSolver
             var joint = MeasuredJoint((Effector)e);
             var position = state.Positions[joint];
             var rotation = state.Rotations[joint];
+            var positionGoals = indices.Where(i => goals[i].ConstrainsPosition).ToList();
             targets[e] = new Target
             {
                 Active = true,
+                OnlyPositionGoal = positionGoals.Count == 1 ? goals[positionGoals[0]] : null,
                 Position = Combine(indices.Where(i => goals[i].ConstrainsPosition).Select(i => (Regions.ClosestPosition(goals[i], position), goals[i].Weight)).ToList(), out var positionWeight),
                 PositionWeight = positionWeight,
                 Rotation = Combine(indices.Where(i => goals[i].ConstrainsRotation).Select(i => (Regions.ClosestRotation(goals[i], rotation), goals[i].Weight)).ToList(), out var rotationWeight),
@@ -434,7 +436,14 @@ public sealed class IKSolver
             }
         }
 
-        var headPosition = head.Active ? head.Position : null;
+        Func<Vector3D, Vector3D>? headPosition = null;
+        if (head.Active && head.Position is { } headPoint)
+        {
+            // One goal: the spine aims at its region itself; several: at their combined point.
+            var only = head.OnlyPositionGoal;
+            headPosition = only != null ? p => Regions.ClosestPosition(only, p) : _ => headPoint;
+        }
+
         var rounds = headPosition != null && head.Rotation != null ? 3 : 1;
         for (var round = 0; round < rounds; round++)
         {
@@ -484,6 +493,7 @@ public sealed class IKSolver
     {
         public bool Active;
         public Vector3D? Position;
+        public IKGoal? OnlyPositionGoal;
         public double PositionWeight;
         public QuaternionD? Rotation;
         public double RotationWeight;

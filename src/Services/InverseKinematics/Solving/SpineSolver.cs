@@ -26,10 +26,10 @@ internal static class SpineSolver
     /// <summary>Hand targets within this fraction of the arm's length from the shoulder need no help from the spine.</summary>
     public const double ComfortableReach = 0.9;
 
-    // Keeps the motion as small as meets the targets: 1 rad of spine bend costs like 1 cm of error, and so does 10 cm of
+    // Keeps the motion as small as meets the targets: 1 rad of spine bend costs like 1 mm of error, and so does 10 cm of
     // shoulder movement, so the girdle moves first and the spine bends for what is left.
-    private const double SpineRegularisation = 0.01;
-    private const double GirdleRegularisation = 0.1;
+    private const double SpineRegularisation = 0.001;
+    private const double GirdleRegularisation = 0.01;
 
     // Shoulder girdle range in body axes (metres): elevation up / depression down, protraction forward / retraction back.
     private const double Elevation = 0.08;
@@ -37,10 +37,19 @@ internal static class SpineSolver
     private const double Protraction = 0.08;
     private const double Retraction = 0.03;
 
-    private const int MaxIterations = 25;
+    private const int MaxIterations = 30;
+
+    private const double MaxSpineStep = 0.2;
+    private const double MaxGirdleStep = 0.02;
 
     /// <summary>Solves the spine and girdles in place (pose and globals of the torso's subtree). Returns whether they moved.</summary>
-    public static bool Solve(SolveState state, Torso torso, IReadOnlyList<SpineHandTarget> hands, Vector3D? headTarget, double headWeight)
+    /// <param name="state">The solve's pose and globals.</param>
+    /// <param name="torso">The spine.</param>
+    /// <param name="hands">Hand targets; those within comfortable reach are left to the arms.</param>
+    /// <param name="headTarget">For a head position goal: the closest allowed head position to a given one (a point
+    /// target, or the closest point of a region), so the spine minimises the distance to the region itself.</param>
+    /// <param name="headWeight">Effective weight of the head goal.</param>
+    public static bool Solve(SolveState state, Torso torso, IReadOnlyList<SpineHandTarget> hands, Func<Vector3D, Vector3D>? headTarget, double headWeight)
     {
         var s = state.Model;
         var pose = state.Pose;
@@ -65,7 +74,7 @@ internal static class SpineSolver
 
         var evaluate = EvaluationOrder(state, torso, hands);
         var n = 3 + (2 * girdles.Length);
-        var residualCount = needy.Count + (headTarget.HasValue ? 3 : 0) + n;
+        var residualCount = needy.Count + (headTarget != null ? 3 : 0) + n;
         var residual = new double[residualCount];
         var (lo, hi) = Ranges(state, torso, n);
         var p = new double[n];
@@ -90,13 +99,46 @@ internal static class SpineSolver
             }
 
             var improved = false;
-            for (var attempt = 0; attempt < 8 && !improved; attempt++)
+            for (var attempt = 0; attempt < 12 && !improved; attempt++)
             {
-                var delta = DampedStep(jacobian, baseResidual, damping, n);
+                // Bounds: a parameter at a bound that the step pushes further out is held there and the step is
+                // recomputed without it (a projected step that clamps after the fact stalls at the first bound).
+                var free = new bool[n];
+                Array.Fill(free, true);
+                var delta = DampedStep(jacobian, baseResidual, damping, free);
+                for (var pass = 0; pass < n; pass++)
+                {
+                    var changed = false;
+                    for (var c = 0; c < n; c++)
+                    {
+                        if (free[c] && ((p[c] >= hi[c] && delta[c] > 0) || (p[c] <= lo[c] && delta[c] < 0)))
+                        {
+                            free[c] = false;
+                            changed = true;
+                        }
+                    }
+
+                    if (!changed)
+                    {
+                        break;
+                    }
+
+                    delta = DampedStep(jacobian, baseResidual, damping, free);
+                }
+
+                // A trust region: one residual against several parameters makes the Gauss–Newton step long and its
+                // linearisation poor, so no step turns the spine more than 0.2 rad or moves a shoulder more than 2 cm.
+                var scale = 1.0;
+                for (var c = 0; c < n; c++)
+                {
+                    var limit = c < 3 ? MaxSpineStep : MaxGirdleStep;
+                    scale = Math.Min(scale, limit / Math.Max(Math.Abs(delta[c]), 1e-300));
+                }
+
                 var moved = 0.0;
                 for (var c = 0; c < n; c++)
                 {
-                    trial[c] = Math.Clamp(p[c] + delta[c], lo[c], hi[c]);
+                    trial[c] = Math.Clamp(p[c] + (delta[c] * scale), lo[c], hi[c]);
                     moved += Math.Abs(trial[c] - p[c]);
                 }
 
@@ -180,9 +222,9 @@ internal static class SpineSolver
                 residual[index++] = hand.Weight * Math.Max(0, distance - (ComfortableReach * hand.Limb.MaxReach));
             }
 
-            if (headTarget is { } head)
+            if (headTarget != null)
             {
-                var error = head - gp[torso.Head];
+                var error = headTarget(gp[torso.Head]) - gp[torso.Head];
                 residual[index++] = headWeight * error.X;
                 residual[index++] = headWeight * error.Y;
                 residual[index++] = headWeight * error.Z;
@@ -254,9 +296,11 @@ internal static class SpineSolver
         return (lo, hi);
     }
 
-    /// <summary>Solves (JᵀJ + λ·diag(JᵀJ) + λ·10⁻⁶·I)·δ = −Jᵀr by Gaussian elimination with partial pivoting.</summary>
-    private static double[] DampedStep(double[,] j, double[] r, double damping, int n)
+    /// <summary>Solves (JᵀJ + λ·diag(JᵀJ) + λ·10⁻⁶·I)·δ = −Jᵀr for the free parameters (δ = 0 for held ones) by
+    /// Gaussian elimination with partial pivoting.</summary>
+    private static double[] DampedStep(double[,] j, double[] r, double damping, bool[] free)
     {
+        var n = free.Length;
         var a = new double[n, n + 1];
         var rows = r.Length;
         for (var c1 = 0; c1 < n; c1++)
@@ -280,6 +324,25 @@ internal static class SpineSolver
             }
 
             a[c1, c1] += (damping * a[c1, c1]) + (damping * 1e-6);
+        }
+
+        for (var c = 0; c < n; c++)
+        {
+            if (!free[c])
+            {
+                // A held parameter: its row becomes δ_c = 0, its column drops out of the other rows.
+                for (var k = 0; k <= n; k++)
+                {
+                    a[c, k] = 0;
+                }
+
+                for (var row = 0; row < n; row++)
+                {
+                    a[row, c] = 0;
+                }
+
+                a[c, c] = 1;
+            }
         }
 
         for (var col = 0; col < n; col++)
