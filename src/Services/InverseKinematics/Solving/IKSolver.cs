@@ -116,7 +116,7 @@ public sealed class IKSolver
         var effectors = new Effector[goals.Count];
         for (var i = 0; i < goals.Count; i++)
         {
-            effectors[i] = Validate(goals[i], i);
+            effectors[i] = Validate(goals[i], i, posture.AvatarID);
         }
 
         state.Forward();
@@ -173,7 +173,7 @@ public sealed class IKSolver
         return Solve(posture, goals, options);
     }
 
-    private Effector Validate(IKGoal goal, int index)
+    private Effector Validate(IKGoal goal, int index, string avatarId)
     {
         if (goal == null)
         {
@@ -199,7 +199,7 @@ public sealed class IKSolver
                 has ? IKErrorCode.UnsupportedJoint : IKErrorCode.MissingJoint,
                 has
                     ? $"{where} is on joint {goal.Joint}, which this IK does not drive; it solves {SupportedJoints}."
-                    : $"{where} is on joint {goal.Joint}, which the skeleton of avatar '{AvatarId}' does not have; this IK solves {SupportedJoints}.");
+                    : $"{where} is on joint {goal.Joint}, which the skeleton of avatar '{avatarId}' does not have; this IK solves {SupportedJoints}.");
         }
 
         var measured = effector switch
@@ -210,7 +210,7 @@ public sealed class IKSolver
         };
         if (_model.IndexOf(measured) < 0)
         {
-            throw new IKException(IKErrorCode.MissingJoint, $"{where} is on joint {goal.Joint}, but the skeleton of avatar '{AvatarId}' has no {measured} joint.");
+            throw new IKException(IKErrorCode.MissingJoint, $"{where} is on joint {goal.Joint}, but the skeleton of avatar '{avatarId}' has no {measured} joint.");
         }
 
         if ((effector is Effector.LeftHand or Effector.RightHand or Effector.LeftFoot or Effector.RightFoot) && LimbOf(effector) == null)
@@ -220,7 +220,7 @@ public sealed class IKSolver
 
         if (effector == Effector.Head && (_torso == null || _torso.Head < 0))
         {
-            throw new IKException(IKErrorCode.MissingJoint, $"{where} is on the head, but the skeleton of avatar '{AvatarId}' lacks the chain PelvisCentre–S1L5–T12L1–T1T2–C4C5–HeadJoint.");
+            throw new IKException(IKErrorCode.MissingJoint, $"{where} is on the head, but the skeleton of avatar '{avatarId}' lacks the chain PelvisCentre–S1L5–T12L1–T1T2–C4C5–HeadJoint.");
         }
 
         if (!goal.ConstrainsPosition && !goal.ConstrainsRotation)
