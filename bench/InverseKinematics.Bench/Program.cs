@@ -35,6 +35,7 @@ internal static class Program
         ok &= Accuracy("DefaultAvatar 1.5–2.0 m, hand targets ≤ 0.9 arm lengths", cases);
         ok &= Accuracy("MOSIM default skeleton (no Setup), hand targets ≤ 0.9 arm lengths", DrawHandTargets(count, seed: 7, body: i => MosimDefaultSkeleton.CreateDescription("mosim-" + i)));
         FarTargets(count);
+        Continuity(20);
         Console.WriteLine();
 
         ok &= Timing(cases);
@@ -117,6 +118,48 @@ internal static class Program
 
         Console.WriteLine("Hand targets 0.9–1.1 arm lengths from the shoulder (position only; spine and shoulder girdle help):");
         Console.WriteLine($"  within 1 mm: {met}/{count} = {100.0 * met / count:F1} %; spine moved for {spineMoved}; error p99 {Percentile(errors, 99) * 1000:F3} mm, max {errors.Max() * 1000:F1} mm");
+    }
+
+    /// <summary>A hand target moving 1 cm per frame along <see cref="HumanReach.PathWaypoints"/>, each frame's result fed
+    /// back as the next input (as an MMU does): the largest change of any joint's local rotation between two frames.</summary>
+    private static void Continuity(int avatars)
+    {
+        var random = new Random(3);
+        var turns = new List<double>();
+        var unmet = 0;
+        for (var a = 0; a < avatars; a++)
+        {
+            var body = new HumanReach(DefaultAvatar.Create("path-" + a, 1.5 + (random.NextDouble() * 0.5)));
+            var solver = new IKSolver(body.Description);
+            var left = a % 2 == 0;
+            var waypoints = body.PathWaypoints(left);
+            var rotations = waypoints.Select(w => body.DrawRotation(random, left, w)).ToArray();
+            var posture = body.Zero;
+            List<MQuaternion>? previous = null;
+            for (var leg = 0; leg + 1 < waypoints.Length; leg++)
+            {
+                var steps = (int)Math.Ceiling(Vector3D.Distance(waypoints[leg], waypoints[leg + 1]) / 0.01);
+                for (var k = leg == 0 ? 0 : 1; k <= steps; k++)
+                {
+                    var t = (double)k / steps;
+                    var goal = IKGoal.Pose(HumanReach.Wrist(left), Vector3D.Lerp(waypoints[leg], waypoints[leg + 1], t), QuaternionD.Slerp(rotations[leg], rotations[leg + 1], t));
+                    var result = solver.Solve(posture, [goal]);
+                    unmet += result.Success ? 0 : 1;
+                    posture = result.Posture;
+                    body.Skeleton.SetChannelData(posture);
+                    var local = body.Skeleton.GetLocalJointRotations(posture.AvatarID);
+                    if (previous != null)
+                    {
+                        turns.Add(local.Zip(previous, (x, y) => QuaternionD.AngleRadians(QuaternionD.From(x), QuaternionD.From(y)) * 180 / Math.PI).Max());
+                    }
+
+                    previous = local;
+                }
+            }
+        }
+
+        Console.WriteLine($"A hand target moving 1 cm per frame through the reach space ({avatars} avatars, {turns.Count + avatars} frames, output fed back as input):");
+        Console.WriteLine($"  largest joint turn per frame: p50 {Percentile(turns, 50):F2}°, p99 {Percentile(turns, 99):F2}°, max {turns.Max():F2}°; frames not met: {unmet}");
     }
 
     private static bool Timing(List<HandCase> cases)

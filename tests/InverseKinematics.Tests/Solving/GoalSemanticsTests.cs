@@ -194,6 +194,35 @@ public sealed class GoalSemanticsTests
     }
 
     [Fact]
+    public void Far_reaches_keep_spine_and_shoulder_within_a_persons_range()
+    {
+        var random = new Random(21);
+        for (var i = 0; i < 60; i++)
+        {
+            var body = new HumanReach(DefaultAvatar.Create("avatar", 1.5 + (random.NextDouble() * 0.5)));
+            var left = random.Next(2) == 0;
+            var target = body.DrawPosition(random, left, 1.0, 1.3);
+            var result = new IKSolver(body.Description).Solve(body.Zero, [IKGoal.Position(HumanReach.Wrist(left), target)]);
+
+            // The chest's turn relative to the pelvis: forward bend, side bend and twist together stay below 90°.
+            var pelvis = Kit.Rotation(body.Skeleton, result.Posture, MJointType.PelvisCentre) * body.Rotation(MJointType.PelvisCentre).Conjugate;
+            var chest = Kit.Rotation(body.Skeleton, result.Posture, MJointType.T1T2Joint) * body.Rotation(MJointType.T1T2Joint).Conjugate;
+            Assert.InRange(Kit.Degrees(pelvis, chest), 0, 90);
+
+            // The shoulder moves with the clavicle, relative to the chest: up to 8 cm up and forward, 2 cm down, 3 cm back.
+            var shoulderType = left ? MJointType.LeftShoulder : MJointType.RightShoulder;
+            var placed = Kit.Position(body.Skeleton, result.Posture, shoulderType) - Kit.Position(body.Skeleton, result.Posture, MJointType.T1T2Joint);
+            var shift = chest.Conjugate * placed - (body.Position(shoulderType) - body.Position(MJointType.T1T2Joint));
+            Assert.InRange(shift.Y, -0.0201, 0.0801);
+            Assert.InRange(shift.Z, -0.0301, 0.0801);
+            Assert.InRange(shift.X, -1e-6, 1e-6);
+            var arm = Anatomy.Arm(body, result.Posture, left);
+            Assert.InRange(arm.ElbowFlexion, 0, 150.01);
+            Assert.All(result.Posture.PostureData, v => Assert.True(double.IsFinite(v)));
+        }
+    }
+
+    [Fact]
     public void Tolerances_decide_what_counts_as_met()
     {
         var target = RightShoulder + new Vector3D(1.0, 0, 0);

@@ -155,5 +155,15 @@ public sealed class JointKindTests
         var result = new IKSolver(body.Description).Solve(body.Zero, goals);
         Assert.True(result.Success, string.Join("; ", result.Goals));
         Assert.Equal(5, result.Goals.Count);
+        foreach (var side in new[] { true, false })
+        {
+            var leg = Anatomy.Leg(body, result.Posture, side);
+            Assert.InRange(leg.KneeFlexion, 0, 150);
+            Assert.True(leg.KneeFlexion < 1 || leg.KneeForward > 0, $"{leg}");
+            Assert.InRange(leg.AnklePlantarflexion, -30.01, 45.01);
+            Assert.InRange(leg.AnkleInversion, -20.01, 30.01);
+            var arm = Anatomy.Arm(body, result.Posture, side);
+            Assert.InRange(arm.ForearmTwist, -85.01, 85.01);
+        }
     }
 }

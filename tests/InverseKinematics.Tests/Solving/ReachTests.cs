@@ -100,57 +100,46 @@ public sealed class ReachTests
         Assert.True(offset.X > 0, $"elbow offset {offset} is not outwards");
     }
 
-    [Fact]
-    public void A_target_moving_1_cm_per_frame_never_turns_a_joint_more_than_a_few_degrees()
+    [Theory]
+    [InlineData(1.55, false)]
+    [InlineData(1.95, true)]
+    public void A_target_moving_1_cm_per_frame_never_turns_a_joint_more_than_a_few_degrees(double height, bool left)
     {
-        foreach (var height in new[] { 1.55, 1.95 })
+        var body = new HumanReach(DefaultAvatar.Create("avatar", height));
+        var solver = new IKSolver(body.Description);
+        var random = new Random(5);
+        var waypoints = body.PathWaypoints(left);
+        var rotations = waypoints.Select(w => body.DrawRotation(random, left, w)).ToArray();
+        var posture = body.Zero;
+        QuaternionD[]? previous = null;
+        var frames = 0;
+        for (var leg = 0; leg + 1 < waypoints.Length; leg++)
         {
-            var body = new HumanReach(DefaultAvatar.Create("avatar", height));
-            var solver = new IKSolver(body.Description);
-            var shoulder = body.Position(MJointType.RightShoulder);
-            var length = body.ArmLength(left: false);
-
-            // A path through the reach space: low in front, across the chest, up beside the head, out to the side and
-            // down by the hip, with the hand turning between rotations a person can take there.
-            var random = new Random(5);
-            var waypoints = new[]
+            var steps = (int)Math.Ceiling(Vector3D.Distance(waypoints[leg], waypoints[leg + 1]) / 0.01);
+            for (var k = leg == 0 ? 0 : 1; k <= steps; k++)
             {
-                shoulder + new Vector3D(0.1, -0.5, 0.45) * length,
-                shoulder + new Vector3D(-0.2, -0.2, 0.7) * length,
-                shoulder + new Vector3D(0.1, 0.6, 0.4) * length,
-                shoulder + new Vector3D(0.75, 0.1, 0.2) * length,
-                shoulder + new Vector3D(0.45, -0.7, 0.15) * length,
-            };
-            var rotations = waypoints.Select(w => body.DrawRotation(random, false, w)).ToArray();
-            var posture = body.Zero;
-            QuaternionD[]? previous = null;
-            var frames = 0;
-            for (var leg = 0; leg + 1 < waypoints.Length; leg++)
-            {
-                var steps = (int)Math.Ceiling(Vector3D.Distance(waypoints[leg], waypoints[leg + 1]) / 0.01);
-                for (var k = 0; k <= steps; k++)
+                var t = (double)k / steps;
+                var target = Vector3D.Lerp(waypoints[leg], waypoints[leg + 1], t);
+                var rotation = QuaternionD.Slerp(rotations[leg], rotations[leg + 1], t);
+                var result = solver.Solve(posture, [IKGoal.Pose(HumanReach.Wrist(left), target, rotation)]);
+                Assert.True(result.Success, $"frame {frames}: {result.Goals[0]}");
+                posture = result.Posture;
+                var local = LocalRotations(body, posture);
+                if (previous != null)
                 {
-                    var t = (double)k / steps;
-                    var target = Vector3D.Lerp(waypoints[leg], waypoints[leg + 1], t);
-                    var rotation = QuaternionD.Slerp(rotations[leg], rotations[leg + 1], t);
-                    posture = solver.Solve(posture, [IKGoal.Pose(MJointType.RightWrist, target, rotation)]).Posture;
-                    var local = LocalRotations(body, posture);
-                    if (previous != null && frames > 0)
+                    for (var j = 0; j < local.Length; j++)
                     {
-                        for (var j = 0; j < local.Length; j++)
-                        {
-                            var turn = Kit.Degrees(local[j], previous[j]);
-                            Assert.True(turn <= 5, $"{height} m, frame {frames}: joint {j} turned {turn:F1}° for a 1 cm step");
-                        }
+                        var turn = Kit.Degrees(local[j], previous[j]);
+                        Assert.True(turn <= 5, $"frame {frames}: joint {j} turned {turn:F1}° for a 1 cm step");
                     }
-
-                    previous = local;
-                    frames++;
                 }
-            }
 
-            Assert.True(frames > 150);
+                previous = local;
+                frames++;
+            }
         }
+
+        Assert.True(frames > 100, $"{frames} frames");
     }
 
     private static QuaternionD[] LocalRotations(HumanReach body, MAvatarPostureValues posture)

@@ -91,6 +91,23 @@ internal sealed class HumanReach
         }
     }
 
+    /// <summary>Corners of a path through one hand's reach space, in arm lengths from the shoulder: low in front, across
+    /// the chest, up beside the head, out to the side, down by the hip (metres, world).</summary>
+    public Vector3D[] PathWaypoints(bool left)
+    {
+        var shoulder = Position(left ? MJointType.LeftShoulder : MJointType.RightShoulder);
+        var length = ArmLength(left);
+        var side = left ? -1.0 : 1.0;
+        return
+        [
+            shoulder + (new Vector3D(0.1 * side, -0.5, 0.45) * length),
+            shoulder + (new Vector3D(-0.2 * side, -0.2, 0.7) * length),
+            shoulder + (new Vector3D(0.1 * side, 0.6, 0.4) * length),
+            shoulder + (new Vector3D(0.75 * side, 0.1, 0.2) * length),
+            shoulder + (new Vector3D(0.45 * side, -0.7, 0.15) * length),
+        ];
+    }
+
     /// <summary>A wrist rotation a person can take with the hand at <paramref name="target"/>.</summary>
     public QuaternionD DrawRotation(Random random, bool left, Vector3D target)
     {
