@@ -120,8 +120,10 @@ internal static class Program
         Console.WriteLine($"  within 1 mm: {met}/{count} = {100.0 * met / count:F1} %; spine moved for {spineMoved}; error p99 {Percentile(errors, 99) * 1000:F3} mm, max {errors.Max() * 1000:F1} mm");
     }
 
-    /// <summary>A hand target moving 1 cm per frame along <see cref="HumanReach.PathWaypoints"/>, each frame's result fed
-    /// back as the next input (as an MMU does): the largest change of any joint's local rotation between two frames.</summary>
+    /// <summary>A hand target moving 1 cm per frame along <see cref="HumanReach.PathWaypoints"/> with the sampler's wrist
+    /// choices blended between random ones at the corners (so every frame's rotation is one a person can take), each
+    /// frame's result fed back as the next input (as an MMU does): the largest change of any joint's local rotation
+    /// between two frames.</summary>
     private static void Continuity(int avatars)
     {
         var random = new Random(3);
@@ -133,7 +135,7 @@ internal static class Program
             var solver = new IKSolver(body.Description);
             var left = a % 2 == 0;
             var waypoints = body.PathWaypoints(left);
-            var rotations = waypoints.Select(w => body.DrawRotation(random, left, w)).ToArray();
+            var hands = waypoints.Select(_ => HumanReach.DrawHand(random)).ToArray();
             var posture = body.Zero;
             List<MQuaternion>? previous = null;
             for (var leg = 0; leg + 1 < waypoints.Length; leg++)
@@ -142,7 +144,8 @@ internal static class Program
                 for (var k = leg == 0 ? 0 : 1; k <= steps; k++)
                 {
                     var t = (double)k / steps;
-                    var goal = IKGoal.Pose(HumanReach.Wrist(left), Vector3D.Lerp(waypoints[leg], waypoints[leg + 1], t), QuaternionD.Slerp(rotations[leg], rotations[leg + 1], t));
+                    var target = Vector3D.Lerp(waypoints[leg], waypoints[leg + 1], t);
+                    var goal = IKGoal.Pose(HumanReach.Wrist(left), target, body.Rotation(left, target, HumanReach.Hand.Lerp(hands[leg], hands[leg + 1], t)));
                     var result = solver.Solve(posture, [goal]);
                     unmet += result.Success ? 0 : 1;
                     posture = result.Posture;

@@ -103,13 +103,14 @@ public sealed class ReachTests
     [Theory]
     [InlineData(1.55, false)]
     [InlineData(1.95, true)]
+    [InlineData(1.72, true)]
     public void A_target_moving_1_cm_per_frame_never_turns_a_joint_more_than_a_few_degrees(double height, bool left)
     {
         var body = new HumanReach(DefaultAvatar.Create("avatar", height));
         var solver = new IKSolver(body.Description);
         var random = new Random(5);
         var waypoints = body.PathWaypoints(left);
-        var rotations = waypoints.Select(w => body.DrawRotation(random, left, w)).ToArray();
+        var hands = waypoints.Select(_ => HumanReach.DrawHand(random)).ToArray();
         var posture = body.Zero;
         QuaternionD[]? previous = null;
         var frames = 0;
@@ -120,7 +121,7 @@ public sealed class ReachTests
             {
                 var t = (double)k / steps;
                 var target = Vector3D.Lerp(waypoints[leg], waypoints[leg + 1], t);
-                var rotation = QuaternionD.Slerp(rotations[leg], rotations[leg + 1], t);
+                var rotation = body.Rotation(left, target, HumanReach.Hand.Lerp(hands[leg], hands[leg + 1], t));
                 var result = solver.Solve(posture, [IKGoal.Pose(HumanReach.Wrist(left), target, rotation)]);
                 Assert.True(result.Success, $"frame {frames}: {result.Goals[0]}");
                 posture = result.Posture;

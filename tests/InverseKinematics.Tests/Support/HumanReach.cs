@@ -1,3 +1,4 @@
+using System.Runtime.InteropServices;
 using MMICSharp.Common;
 using MMICSharp.Common.Numerics;
 using MMIStandard;
@@ -13,8 +14,8 @@ namespace InverseKinematics.Tests.Support;
 /// between hip height and 10 cm above the top of the head, in front of the body or out to the side but not behind the
 /// shoulder (at most a quarter arm length across the midline, never inside the chest) and at least 0.3 arm lengths from
 /// the shoulder.
-/// Rotation: the sampler places its own elbow — off the shoulder–target line towards "down and out", turned by up to
-/// ±25° about that line — and builds the hand rotation of that forearm with neutral forearm and wrist (the zero
+/// Rotation: the sampler places its own elbow — off the shoulder–target line towards "down, out and a little back",
+/// turned by up to ±25° about that line — and builds the hand rotation of that forearm with neutral forearm and wrist (the zero
 /// posture's hand carried along with the forearm), then turns the forearm by up to ±60° (pronation/supination), flexes
 /// or extends the wrist by up to ±45° and deviates it by up to ±12°: well inside a person's ranges (85°, 80°/70°, 20°/35°).
 /// </remarks>
@@ -108,8 +109,25 @@ internal sealed class HumanReach
         ];
     }
 
+    /// <summary>The sampler's four choices for a wrist rotation (degrees): how far its elbow is turned about the
+    /// shoulder–target line from down-and-out, the forearm's pronation, the wrist's flexion and its deviation.</summary>
+    [StructLayout(LayoutKind.Auto)]
+    public readonly record struct Hand(double Swivel, double Twist, double Flexion, double Deviation)
+    {
+        public static Hand Lerp(Hand a, Hand b, double t) =>
+            new(a.Swivel + ((b.Swivel - a.Swivel) * t), a.Twist + ((b.Twist - a.Twist) * t), a.Flexion + ((b.Flexion - a.Flexion) * t), a.Deviation + ((b.Deviation - a.Deviation) * t));
+    }
+
+    /// <summary>Random choices within the ranges of the remarks.</summary>
+    public static Hand DrawHand(Random random) =>
+        new(Uniform(random, -25, 25), Uniform(random, -60, 60), Uniform(random, -45, 45), Uniform(random, -12, 12));
+
     /// <summary>A wrist rotation a person can take with the hand at <paramref name="target"/>.</summary>
-    public QuaternionD DrawRotation(Random random, bool left, Vector3D target)
+    public QuaternionD DrawRotation(Random random, bool left, Vector3D target) => Rotation(left, target, DrawHand(random));
+
+    /// <summary>The wrist rotation of the sampler's choices <paramref name="hand"/> with the hand at <paramref name="target"/>;
+    /// continuous in both, so a path of targets and choices gives a smooth path of rotations a person can take.</summary>
+    public QuaternionD Rotation(bool left, Vector3D target, Hand hand)
     {
         var shoulder = Position(left ? MJointType.LeftShoulder : MJointType.RightShoulder);
         var elbow0 = Position(left ? MJointType.LeftElbow : MJointType.RightElbow);
@@ -121,7 +139,7 @@ internal sealed class HumanReach
         var d = Math.Min(toTarget.Length, (a + b) * 0.999999);
         var u = toTarget.Normalized();
 
-        // The elbow: down and out from the shoulder–target line, turned by a random angle about it.
+        // The elbow: down, out and back from the shoulder–target line, turned by the chosen angle about it.
         var pole = new Vector3D(0.4 * side, -1, -0.4);
         var v = pole - (u * Vector3D.Dot(pole, u));
         if (v.LengthSquared < 1e-6)
@@ -129,7 +147,7 @@ internal sealed class HumanReach
             v = new Vector3D(0, 0, -1) - (u * -u.Z);
         }
 
-        v = QuaternionD.FromAxisAngleRadians(u, Rad(Uniform(random, -25, 25))) * v.Normalized();
+        v = QuaternionD.FromAxisAngleRadians(u, Rad(hand.Swivel)) * v.Normalized();
         var cosAlpha = ((a * a) + (d * d) - (b * b)) / (2 * a * d);
         var elbow = shoulder + (((u * cosAlpha) + (v * Math.Sqrt(Math.Max(0, 1 - (cosAlpha * cosAlpha))))) * a);
         var forearm = ((shoulder + (u * d)) - elbow).Normalized();
@@ -139,15 +157,15 @@ internal sealed class HumanReach
         var hinge = Vector3D.Cross(v, u).Normalized();
         var forearm0 = (wrist0 - elbow0).Normalized();
         var hinge0 = Vector3D.Cross(forearm0, Vector3D.UnitZ).Normalized();
-        var neutral = QuaternionD.Align(forearm0, hinge0, forearm, hinge) * Rotation(Wrist(left));
+        var zeroHand = Rotation(Wrist(left));
+        var neutral = QuaternionD.Align(forearm0, hinge0, forearm, hinge) * zeroHand;
 
         // Palm normal (down in the zero posture) and thumb direction (forward) of the neutral hand.
-        var zeroHand = Rotation(Wrist(left));
         var palm = neutral * (zeroHand.Conjugate * new Vector3D(0, -1, 0));
         var thumb = neutral * (zeroHand.Conjugate * Vector3D.UnitZ);
-        var flexion = QuaternionD.FromAxisAngleRadians(Vector3D.Cross(forearm, palm), Rad(Uniform(random, -45, 45)));
-        var deviation = QuaternionD.FromAxisAngleRadians(Vector3D.Cross(forearm, thumb), Rad(Uniform(random, -12, 12)));
-        var twist = QuaternionD.FromAxisAngleRadians(forearm, Rad(Uniform(random, -60, 60)));
+        var flexion = QuaternionD.FromAxisAngleRadians(Vector3D.Cross(forearm, palm), Rad(hand.Flexion));
+        var deviation = QuaternionD.FromAxisAngleRadians(Vector3D.Cross(forearm, thumb), Rad(hand.Deviation));
+        var twist = QuaternionD.FromAxisAngleRadians(forearm, Rad(hand.Twist));
         return (twist * deviation * flexion * neutral).Normalized();
     }
 

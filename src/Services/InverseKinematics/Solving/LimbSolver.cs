@@ -30,6 +30,18 @@ internal static class LimbSolver
     // Violations below this (radians) count as none.
     private const double Feasible = 1e-9;
 
+    private const double SampleStep = Math.PI * 2 / Samples;
+
+    // Frame to frame the swivel moves at most this far per call unless a limit forces it (radians, 3°).
+    private const double TrackingStep = 3 * Math.PI / 180;
+
+    // Frame to frame no swivel or forearm twist changes by more than this per call (radians, 10°), even when a limit
+    // or an unreachable rotation would ask for a jump; the target is then met a few frames later.
+    private const double TrackingJump = 10 * Math.PI / 180;
+
+    // The input's swivel counts as the one to track from this weight on (a bent input limb, a small step).
+    private const double TrackingWeight = 0.5;
+
     // When no swivel keeps the limb within its limits, the weight of squared violation against the swivel preference:
     // the limb then gets as close to the limits as it can without turning far from natural (0.1 rad costs like 26°).
     private const double InfeasibleWeight = 50;
@@ -43,8 +55,16 @@ internal static class LimbSolver
     public static void Solve(SolveState state, Limb limb, Vector3D target, QuaternionD? targetRotation)
     {
         var setup = Prepare(state, limb, target, targetRotation);
+        var phiStar = setup.CurrentWeight >= TrackingWeight ? Track(in setup) : Search(in setup);
+        Evaluate(in setup, phiStar, out var candidate);
+        Apply(state, limb, in setup, in candidate);
+    }
+
+    /// <summary>The whole turn: the most natural feasible swivel, refined up to the limits' edge; when none is
+    /// feasible, the best trade-off of violation against naturalness.</summary>
+    private static double Search(in Setup setup)
+    {
         var bestPhi = 0.0;
-        var bestViolation = double.PositiveInfinity;
         var bestPreference = double.PositiveInfinity;
         var bestTradeOff = double.PositiveInfinity;
         var tradeOffPhi = 0.0;
@@ -55,7 +75,6 @@ internal static class LimbSolver
             if (violation <= Feasible && sample.Preference < bestPreference)
             {
                 bestPhi = phi;
-                bestViolation = violation;
                 bestPreference = sample.Preference;
             }
 
@@ -67,12 +86,65 @@ internal static class LimbSolver
             }
         }
 
-        // Feasible swivels exist: the most natural of them, refined up to the limits' edge. Otherwise the trade-off.
-        var phiStar = bestViolation <= Feasible
-            ? Refine(in setup, bestPhi, Math.PI * 2 / Samples, ViolationWeight)
-            : Refine(in setup, tradeOffPhi, Math.PI * 2 / Samples, InfeasibleWeight);
-        Evaluate(in setup, phiStar, out var candidate);
-        Apply(state, limb, in setup, in candidate);
+        return double.IsFinite(bestPreference)
+            ? Refine(in setup, bestPhi - SampleStep, bestPhi + SampleStep, ViolationWeight)
+            : Refine(in setup, tradeOffPhi - SampleStep, tradeOffPhi + SampleStep, InfeasibleWeight);
+    }
+
+    /// <summary>Frame to frame (the target a small step from the input's hand, the input limb bent): the swivel stays
+    /// within <see cref="TrackingStep"/> of the input's, drifting towards natural; it leaves that window only when no
+    /// swivel in it is feasible, and then for the nearest feasible one (the smallest jump). When no swivel is feasible
+    /// at all it stays in the window with the least violation, so an unmet stretch of a path is still smooth.</summary>
+    private static double Track(in Setup setup)
+    {
+        var centre = setup.CurrentPhi;
+        var windowPhi = double.NaN;
+        var windowPreference = double.PositiveInfinity;
+        for (var k = 0; k <= 8; k++)
+        {
+            var phi = centre + (TrackingStep * ((k / 4.0) - 1));
+            var violation = Evaluate(in setup, phi, out var sample);
+            if (violation <= Feasible && sample.Preference < windowPreference)
+            {
+                windowPhi = phi;
+                windowPreference = sample.Preference;
+            }
+        }
+
+        if (!double.IsNaN(windowPhi))
+        {
+            return Refine(in setup, Math.Max(centre - TrackingStep, windowPhi - (TrackingStep / 4)), Math.Min(centre + TrackingStep, windowPhi + (TrackingStep / 4)), ViolationWeight);
+        }
+
+        var nearest = double.NaN;
+        var nearestDistance = double.PositiveInfinity;
+        for (var k = 0; k < Samples; k++)
+        {
+            var phi = (-Math.PI) + ((k + 0.5) * 2 * Math.PI / Samples);
+            var distance = Math.Abs(WrapPi(phi - centre));
+            if (distance < nearestDistance && Evaluate(in setup, phi, out _) <= Feasible)
+            {
+                nearest = phi;
+                nearestDistance = distance;
+            }
+        }
+
+        if (!double.IsNaN(nearest))
+        {
+            // Towards the edge of the feasible region nearest to the input's swivel, but by at most TrackingJump per
+            // call: a person's elbow does not flip between two frames, so a far region is approached over several.
+            var towards = centre + WrapPi(nearest - centre);
+            var edge = towards - (Math.Sign(towards - centre) * SampleStep);
+            if (Math.Abs(towards - centre) > TrackingJump)
+            {
+                var limit = centre + (Math.Sign(towards - centre) * TrackingJump);
+                return Refine(in setup, Math.Min(centre, limit), Math.Max(centre, limit), ViolationWeight);
+            }
+
+            return Refine(in setup, Math.Min(towards, edge), Math.Max(towards, edge), ViolationWeight);
+        }
+
+        return Refine(in setup, centre - TrackingStep, centre + TrackingStep, ViolationWeight);
     }
 
     private static Setup Prepare(SolveState state, Limb limb, Vector3D target, QuaternionD? targetRotation)
@@ -179,12 +251,12 @@ internal static class LimbSolver
         };
     }
 
-    /// <summary>Golden-section search of <c>weight·violation² + preference</c> around the best sample.</summary>
-    private static double Refine(in Setup setup, double centre, double halfWidth, double weight)
+    /// <summary>Golden-section search of <c>weight·violation² + preference</c> on [lo, hi]; the middle of the bracket
+    /// is kept when the search found nothing better.</summary>
+    private static double Refine(in Setup setup, double lo, double hi, double weight)
     {
         const double Ratio = 0.6180339887498949;
-        var lo = centre - halfWidth;
-        var hi = centre + halfWidth;
+        var centre = (lo + hi) / 2;
         var x1 = hi - (Ratio * (hi - lo));
         var x2 = lo + (Ratio * (hi - lo));
         var f1 = Objective(in setup, x1, weight);
@@ -325,7 +397,21 @@ internal static class LimbSolver
         {
             // Twist the forearm (shank) within its range; the wrist (ankle) takes the swing within its range. What
             // neither may take is left unmet and shows in the rotation error.
-            var twist = Math.Clamp(candidate.Twist, -limb.TwistLimit, limb.TwistLimit);
+            var twist = candidate.Twist;
+            if (Math.Abs(twist) > limb.TwistLimit)
+            {
+                // Out of range: the nearer end of it, but where the required twist wraps past ±180° the end the input's
+                // forearm is at, so the forearm does not flip from one end to the other between frames.
+                var toPositive = Math.Abs(WrapPi(twist - limb.TwistLimit)) + (0.5 * Math.Abs(limb.TwistLimit - setup.InputMidTwist));
+                var toNegative = Math.Abs(WrapPi(twist + limb.TwistLimit)) + (0.5 * Math.Abs(-limb.TwistLimit - setup.InputMidTwist));
+                twist = toPositive <= toNegative ? limb.TwistLimit : -limb.TwistLimit;
+            }
+
+            if (setup.CurrentWeight >= TrackingWeight)
+            {
+                twist = setup.InputMidTwist + Math.Clamp(WrapPi(twist - setup.InputMidTwist), -TrackingJump, TrackingJump);
+            }
+
             pose.SetRotation(limb.Mid, setup.Hinge * QuaternionD.FromAxisAngleRadians(limb.TwistAxisInMid, twist));
             SwingExcess(limb, candidate.Swing, out var swing);
             pose.SetRotation(limb.End, swing);
