@@ -91,7 +91,7 @@ internal static class Program
         Console.WriteLine($"{title}:");
         Console.WriteLine($"  within 1 mm and 1°: {met}/{cases.Count} = {share:F1} % (goal ≥ 99 %); Success agrees with the measurement for {agree}/{cases.Count}");
         Console.WriteLine($"  position error p50 {Percentile(positionErrors, 50) * 1000:F6} mm, p99 {Percentile(positionErrors, 99) * 1000:F6} mm, max {positionErrors.Max() * 1000:F6} mm");
-        Console.WriteLine($"  rotation error p50 {Percentile(rotationErrors, 50):F6}°, p99 {Percentile(rotationErrors, 99):F6}°, max {rotationErrors.Max():F3}°");
+        Console.WriteLine($"  rotation error p50 {Percentile(rotationErrors, 50):F6}°, p99 {Percentile(rotationErrors, 99):F6}°, max {rotationErrors.Max():F6}°");
         return share >= 99;
     }
 

@@ -143,6 +143,23 @@ public sealed class ReachTests
         Assert.True(frames > 100, $"{frames} frames");
     }
 
+    [Fact]
+    public void A_new_rotation_at_the_same_place_is_met_at_once_rather_than_tracked()
+    {
+        // The co-simulation's IK solver sends the merged posture with a target that may turn the hand far at once.
+        var body = new HumanReach(DefaultAvatar.Create("avatar", 1.75));
+        var solver = new IKSolver(body.Description);
+        var random = new Random(2);
+        var target = body.DrawPosition(random, left: false);
+        var first = body.Rotation(false, target, new HumanReach.Hand(0, -40, 20, 0));
+        var second = body.Rotation(false, target, new HumanReach.Hand(10, 45, -30, 8));
+        Assert.True(Kit.Degrees(first, second) > 60);
+        var bent = solver.Solve(body.Zero, [IKGoal.Pose(MJointType.RightWrist, target, first)]);
+        Assert.True(bent.Success);
+        var turned = solver.Solve(bent.Posture, [IKGoal.Pose(MJointType.RightWrist, target, second)]);
+        Assert.True(turned.Success, $"{turned.Goals[0]}");
+    }
+
     private static QuaternionD[] LocalRotations(HumanReach body, MAvatarPostureValues posture)
     {
         body.Skeleton.SetChannelData(posture);

@@ -11,8 +11,9 @@ namespace MMIServices.InverseKinematics.Solving;
 /// cosines); the limb's one free parameter is then the swivel φ, a turn of the whole limb about the root–target line.
 /// For each φ the root's rotation follows, and, when the end's rotation is given, the lower bone's twist (pronation)
 /// and the end's swing (wrist or ankle). φ is picked to keep every one of those within human limits, as close as
-/// possible to the natural swivel (elbow down and out, knee over the foot) and to the input's swivel, so consecutive
-/// frames do not flip: 36 samples over the full turn, then golden-section refinement around the best.
+/// possible to the natural swivel (elbow down and out, knee over the foot): 32 samples over the full turn, then
+/// golden-section refinement around the best. Frame to frame (a small step from the input) the swivel is tracked from
+/// the input's instead, so consecutive frames do not flip.
 /// </summary>
 internal static class LimbSolver
 {
@@ -38,6 +39,9 @@ internal static class LimbSolver
     // Frame to frame no swivel or forearm twist changes by more than this per call (radians, 10°), even when a limit
     // or an unreachable rotation would ask for a jump; the target is then met a few frames later.
     private const double TrackingJump = 10 * Math.PI / 180;
+
+    // A change of the end's rotation up to this counts as a frame-to-frame step; tracking fades out up to twice it.
+    private static readonly double SmallTurn = Rad(20);
 
     // The input's swivel counts as the one to track from this weight on (a bent input limb, a small step).
     private const double TrackingWeight = 0.5;
@@ -209,12 +213,13 @@ internal static class LimbSolver
         var hingeRotation = QuaternionD.FromAxisAngleRadians(limb.HingeInMid, flexion);
 
         // The input's swivel keeps consecutive frames from flipping. It counts when the input limb is bent enough to have
-        // one and the target is near the input's end (a frame-to-frame step), and fades out for larger jumps, where the
-        // input's elbow says nothing about the new reach.
+        // one and the target is near the input's end in position and rotation (a frame-to-frame step), and fades out
+        // for larger jumps, where the input's elbow says nothing about the new reach.
         var inputLine = (gp[limb.End] - root).Normalized();
         var inputBend = Perpendicular(gp[limb.Mid] - root, inputLine).Length / (0.2 * a);
         var step = Vector3D.Distance(target, gp[limb.End]) / (0.25 * limb.MaxReach);
-        var currentWeight = Math.Clamp(inputBend, 0, 1) * Math.Clamp(1 - step, 0, 1);
+        var turn = targetRotation is { } wantedTurn ? (QuaternionD.AngleRadians(wantedTurn, gr[limb.End]) - SmallTurn) / SmallTurn : 0;
+        var currentWeight = Math.Clamp(inputBend, 0, 1) * Math.Clamp(1 - step, 0, 1) * Math.Clamp(1 - turn, 0, 1);
         var currentOffset = Perpendicular(gp[limb.Mid] - root, u);
         var currentPhi = Math.Atan2(Vector3D.Dot(currentOffset, w0), Vector3D.Dot(currentOffset, v0));
 
