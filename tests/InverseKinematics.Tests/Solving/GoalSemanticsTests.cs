@@ -202,7 +202,14 @@ public sealed class GoalSemanticsTests
             var body = new HumanReach(DefaultAvatar.Create("avatar", 1.5 + (random.NextDouble() * 0.5)));
             var left = random.Next(2) == 0;
             var target = body.DrawPosition(random, left, 1.0, 1.3);
-            var result = new IKSolver(body.Description).Solve(body.Zero, [IKGoal.Position(HumanReach.Wrist(left), target)]);
+            var solver = new IKSolver(body.Description);
+            var result = solver.Solve(body.Zero, [IKGoal.Position(HumanReach.Wrist(left), target)]);
+
+            // Fed back frame after frame (as an MMU does), the ranges are a person's, not added up per call.
+            for (var frame = 0; frame < 4; frame++)
+            {
+                result = solver.Solve(result.Posture, [IKGoal.Position(HumanReach.Wrist(left), target)]);
+            }
 
             // The chest's turn relative to the pelvis: forward bend, side bend and twist together stay below 90°.
             var pelvis = Kit.Rotation(body.Skeleton, result.Posture, MJointType.PelvisCentre) * body.Rotation(MJointType.PelvisCentre).Conjugate;

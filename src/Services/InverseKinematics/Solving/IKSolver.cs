@@ -325,8 +325,7 @@ public sealed class IKSolver
                 OnlyPositionGoal = positionGoals.Count == 1 ? goals[positionGoals[0]] : null,
                 Position = Combine(indices.Where(i => goals[i].ConstrainsPosition).Select(i => (Regions.ClosestPosition(goals[i], position), goals[i].Weight)).ToList(), out var positionWeight),
                 PositionWeight = positionWeight,
-                Rotation = Combine(indices.Where(i => goals[i].ConstrainsRotation).Select(i => (Regions.ClosestRotation(goals[i], rotation), goals[i].Weight)).ToList(), out var rotationWeight),
-                RotationWeight = rotationWeight,
+                Rotation = Combine(indices.Where(i => goals[i].ConstrainsRotation).Select(i => (Regions.ClosestRotation(goals[i], rotation), goals[i].Weight)).ToList()),
             };
         }
 
@@ -354,9 +353,8 @@ public sealed class IKSolver
         return sum;
     }
 
-    private static QuaternionD? Combine(List<(QuaternionD Value, double Weight)> items, out double weight)
+    private static QuaternionD? Combine(List<(QuaternionD Value, double Weight)> items)
     {
-        weight = 0;
         if (items.Count == 0)
         {
             return null;
@@ -376,7 +374,6 @@ public sealed class IKSolver
             sw += q.W * share;
         }
 
-        weight = chosen.Max(x => x.Weight);
         var mean = new QuaternionD(sx, sy, sz, sw);
         return QuaternionD.Dot(mean, mean) > 1e-12 ? mean.Normalized() : first;
     }
@@ -496,6 +493,5 @@ public sealed class IKSolver
         public IKGoal? OnlyPositionGoal;
         public double PositionWeight;
         public QuaternionD? Rotation;
-        public double RotationWeight;
     }
 }

@@ -76,7 +76,7 @@ internal static class SpineSolver
         var n = 3 + (2 * girdles.Length);
         var residualCount = needy.Count + (headTarget != null ? 3 : 0) + n;
         var residual = new double[residualCount];
-        var (lo, hi) = Ranges(state, torso, n);
+        var (lo, hi) = Ranges(state, torso, girdles);
         var p = new double[n];
         var trial = new double[n];
         var jacobian = new double[residualCount, n];
@@ -267,12 +267,14 @@ internal static class SpineSolver
         return [.. set];
     }
 
-    /// <summary>How far the spine may still bend from its current posture, per angle (radians), and the girdle range
-    /// (metres); every range includes 0.</summary>
-    private static (double[] Lo, double[] Hi) Ranges(SolveState state, Torso torso, int n)
+    /// <summary>How far the spine may still bend from its current posture, per angle (radians), and each girdle may
+    /// still move from where its translation channels put it (metres, body axes of the chest); the ranges are a
+    /// person's, measured from the zero posture, so repeated calls do not add up, and every range includes 0.</summary>
+    private static (double[] Lo, double[] Hi) Ranges(SolveState state, Torso torso, int[] girdles)
     {
         var s = state.Model;
         var gr = state.Rotations;
+        var n = 3 + (2 * girdles.Length);
         var pelvisBody = gr[torso.Pelvis] * s.ZeroRotation[torso.Pelvis].Conjugate;
         var topBody = gr[torso.Top] * s.ZeroRotation[torso.Top].Conjugate;
         var bend = ToRotationVector(pelvisBody.Conjugate * topBody);
@@ -287,10 +289,14 @@ internal static class SpineSolver
         hi[0] = Math.Max(0, HumanLimits.SpineFlexion - flex);
         hi[1] = Math.Max(0, HumanLimits.SpineLateral - lateral);
         hi[2] = Math.Max(0, HumanLimits.SpineAxial - axial);
-        for (var c = 3; c < n; c += 2)
+        for (var g = 0; g < girdles.Length; g++)
         {
-            (lo[c], hi[c]) = (-Depression, Elevation);
-            (lo[c + 1], hi[c + 1]) = (-Retraction, Protraction);
+            // Where the input's translation channels already put the shoulder, in chest axes (up = Y, forward = Z).
+            var joint = girdles[g];
+            var offset = topBody.Conjugate * (s.Frame(joint, gr) * state.Pose.Translation[joint]);
+            var c = 3 + (2 * g);
+            (lo[c], hi[c]) = (Math.Min(0, -Depression - offset.Y), Math.Max(0, Elevation - offset.Y));
+            (lo[c + 1], hi[c + 1]) = (Math.Min(0, -Retraction - offset.Z), Math.Max(0, Protraction - offset.Z));
         }
 
         return (lo, hi);
