@@ -51,14 +51,17 @@ public sealed class IKSolver
         }
 
         _torso = Torso.TryCreate(_model);
-        _root = 0;
+        _root = _model.IndexOf(MJointType.Root);
         _pelvis = _model.IndexOf(MJointType.PelvisCentre);
 
         // Only these joints' globals are ever read; fingers and toes need no forward kinematics.
-        var read = new List<int> { _root };
-        if (_pelvis >= 0)
+        var read = new List<int>();
+        foreach (var joint in new[] { _root, _pelvis })
         {
-            read.Add(_pelvis);
+            if (joint >= 0)
+            {
+                read.Add(joint);
+            }
         }
 
         foreach (var limb in _limbs.OfType<Limb>())
