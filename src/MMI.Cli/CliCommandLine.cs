@@ -7,7 +7,7 @@ using MMICSharp.Manifests;
 using MMIPackaging.Manifests;
 using MMIPackaging;
 using Microsoft.Extensions.Logging;
-using Microsoft.Extensions.Logging.Console;
+using MMIHosting.CommandLine;
 using MMIStandard;
 
 namespace MMICli;
@@ -40,26 +40,6 @@ public static class CliCommandLine
 
     private static TextWriter Err(ParseResult parse) => parse.InvocationConfiguration.Error;
 
-    private static Option<MIPAddress?> AddressOption(string name, string description, MIPAddress defaultValue) => new(name)
-    {
-        Description = $"{description} [default: {defaultValue.Address}:{defaultValue.Port}]",
-        HelpName = "ip:port",
-        CustomParser = result =>
-        {
-            if (result.Tokens.Count == 0)
-            {
-                return null;
-            }
-
-            if (!MIPAddress.TryParse(result.Tokens[0].Value, out var address, out var error))
-            {
-                result.AddError(error!);
-            }
-
-            return address;
-        },
-    };
-
     private static Option<string> OutOption() => new("--out")
     {
         Description = "Folder the BVH, CSV, events log and HTML viewer are written to.",
@@ -70,7 +50,7 @@ public static class CliCommandLine
     private static Command RunCommandLine()
     {
         var scenario = new Argument<string>("SCENARIO") { Description = "The scenario file (JSON)." };
-        var register = AddressOption("--register", "The register to run against, ip:port.", DefaultRegister);
+        var register = CommonOptions.Address("--register", "The register to run against, ip:port.", DefaultRegister, listen: false);
         var env = new Option<string?>("--env") { Description = "Start the launcher on this environment folder for the run and stop it afterwards (instead of --register).", HelpName = "DIR" };
         var output = OutOption();
         var command = new Command("run", "Run a task scenario over Thrift through a register and write the motion (BVH, CSV, events, HTML viewer).")
@@ -146,11 +126,7 @@ public static class CliCommandLine
 
     private static async Task<int> SimulateAsync(ParseResult parse, SimulateOptions options, string output)
     {
-        using var loggers = LoggerFactory.Create(builder => builder.SetMinimumLevel(LogLevel.Warning).AddSimpleConsole(o =>
-        {
-            o.SingleLine = true;
-            o.ColorBehavior = LoggerColorBehavior.Disabled;
-        }));
+        using var loggers = CommonOptions.ConsoleLoggers(LogLevel.Warning, timestamps: false);
         SimulationOutcome outcome;
         var watch = System.Diagnostics.Stopwatch.StartNew();
         try

@@ -1,4 +1,4 @@
-using System.Text.Json;
+using Newtonsoft.Json;
 using MMICoSimulation.Recording;
 
 namespace MMICoSimulation.Output;
@@ -41,25 +41,33 @@ public static class EventLog
     {
         ArgumentNullException.ThrowIfNull(events);
         ArgumentNullException.ThrowIfNull(stream);
+        var text = new StreamWriter(stream, new System.Text.UTF8Encoding(encoderShouldEmitUTF8Identifier: false), bufferSize: 4096, leaveOpen: true) { NewLine = "\n" };
         foreach (var e in events)
         {
-            // A fresh writer per line: Utf8JsonWriter writes one root value, and the newline must sit between them.
-            using (var json = new Utf8JsonWriter(stream))
+            using (var json = new JsonTextWriter(text) { CloseOutput = false, Formatting = Formatting.None })
             {
                 json.WriteStartObject();
-                json.WriteNumber("frame", e.Frame);
-                json.WriteNumber("time", e.Time);
-                json.WriteString("avatar", e.AvatarId);
-                json.WriteString("instruction", e.InstructionId);
-                json.WriteString("mmu", e.MmuId);
-                json.WriteString("event", e.Type);
-                json.WriteString("name", e.Name);
+                json.WritePropertyName("frame");
+                json.WriteValue(e.Frame);
+                json.WritePropertyName("time");
+                json.WriteValue(e.Time);
+                json.WritePropertyName("avatar");
+                json.WriteValue(e.AvatarId);
+                json.WritePropertyName("instruction");
+                json.WriteValue(e.InstructionId);
+                json.WritePropertyName("mmu");
+                json.WriteValue(e.MmuId);
+                json.WritePropertyName("event");
+                json.WriteValue(e.Type);
+                json.WritePropertyName("name");
+                json.WriteValue(e.Name);
                 json.WriteEndObject();
             }
 
-            stream.WriteByte((byte)'\n');
+            text.WriteLine();
         }
 
+        text.Flush();
         stream.Flush();
     }
 }

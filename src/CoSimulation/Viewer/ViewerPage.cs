@@ -1,5 +1,5 @@
 using System.Reflection;
-using System.Text.Json;
+using Newtonsoft.Json;
 using MMICoSimulation.Output;
 using MMICoSimulation.Recording;
 using MMICSharp.Common;
@@ -34,8 +34,8 @@ public static class ViewerPage
             throw new ArgumentException("There is no recording to show.", nameof(recordings));
         }
 
-        // The default encoder escapes <, > and &, so the JSON cannot close the script element it sits in.
-        var json = JsonSerializer.Serialize(BuildData(recordings, title));
+        // HTML escaping turns <, > and & into \u escapes, so the JSON cannot close the script element it sits in.
+        var json = JsonConvert.SerializeObject(BuildData(recordings, title), new JsonSerializerSettings { StringEscapeHandling = StringEscapeHandling.EscapeHtml });
         var template = LoadTemplate();
         return template
             .Replace(TitlePlaceholder, System.Net.WebUtility.HtmlEncode(title), StringComparison.Ordinal)

@@ -1,3 +1,4 @@
+using MMIHosting.CommandLine;
 using System.Globalization;
 using System.Text;
 using MMIPackaging;

@@ -6,7 +6,7 @@ using MMICoSimulation.Scenarios;
 using MMICSharp.Clients;
 using MMILauncher.Hosting;
 using Microsoft.Extensions.Logging;
-using Microsoft.Extensions.Logging.Console;
+using MMIHosting.CommandLine;
 using MMIStandard;
 using Spectre.Console;
 
@@ -40,11 +40,7 @@ internal static class RunCommand
             return await RunAgainstAsync(scenario, register ?? new MIPAddress("127.0.0.1", 9009), output, console, error, token).ConfigureAwait(false);
         }
 
-        using var loggers = LoggerFactory.Create(builder => builder.SetMinimumLevel(LogLevel.Warning).AddSimpleConsole(o =>
-        {
-            o.SingleLine = true;
-            o.ColorBehavior = LoggerColorBehavior.Disabled;
-        }));
+        using var loggers = CommonOptions.ConsoleLoggers(LogLevel.Warning, timestamps: false);
         await console.WriteLineAsync($"Starting the environment {Path.GetFullPath(environment)} …").ConfigureAwait(false);
         var host = LauncherHost.Start(new LauncherOptions { Environment = environment, RegisterAddress = new MIPAddress("127.0.0.1", 0) }, loggers);
         try

@@ -4,7 +4,7 @@ using System.Globalization;
 using System.Net.Sockets;
 using System.Runtime.InteropServices;
 using Microsoft.Extensions.Logging;
-using Microsoft.Extensions.Logging.Console;
+using MMIHosting.CommandLine;
 using MMIStandard;
 
 namespace MMIHosting.Adapter;
@@ -18,21 +18,15 @@ public static class AdapterCommandLine
     /// <summary>Exit code when the adapter cannot listen on its address.</summary>
     public const int BindError = 3;
 
+    private static readonly MIPAddress DefaultAddress = new("127.0.0.1", 8900);
+
     /// <summary>Builds the root command; <see cref="RunAsync"/> invokes it.</summary>
     /// <param name="run">What to do with the parsed options (the real adapter by default; tests substitute it).</param>
     public static RootCommand Build(Func<AdapterOptions, LogLevel, bool, CancellationToken, Task<int>>? run = null)
     {
         run ??= RunAdapterAsync;
-        var address = new Option<MIPAddress>("--address", "-a")
-        {
-            Description = "Address to listen on, ip:port; 0.0.0.0:<port> listens on all interfaces, port 0 picks a free one. Defaults to 127.0.0.1:8900.",
-            CustomParser = ParseListenAddress,
-        };
-        var register = new Option<MIPAddress?>("--raddress", "-r")
-        {
-            Description = "Address of the MMI register, ip:port (e.g. 127.0.0.1:9009). Without it the adapter runs unregistered.",
-            CustomParser = ParseAddress,
-        };
+        var address = CommonOptions.Address("--address", "Address to listen on, ip:port; 0.0.0.0:<port> listens on all interfaces, port 0 picks a free one.", DefaultAddress, listen: true, "-a");
+        var register = CommonOptions.Address("--raddress", "Address of the MMI register, ip:port (e.g. 127.0.0.1:9009). Without it the adapter runs unregistered.", null, listen: false, "-r");
         var mmuPaths = new Option<string[]>("--mmupath", "-m")
         {
             Description = "Folder whose subfolders and .zip files are MMU packages; repeat for several folders.",
@@ -60,12 +54,8 @@ public static class AdapterCommandLine
             Description = "Largest Thrift message accepted, in bytes.",
             DefaultValueFactory = _ => 64 * 1024 * 1024,
         };
-        var logLevel = new Option<LogLevel>("--log-level")
-        {
-            Description = "Least severe log level written: Trace, Debug, Information, Warning, Error, Critical or None.",
-            DefaultValueFactory = _ => LogLevel.Information,
-        };
-        var jsonLogs = new Option<bool>("--log-json") { Description = "Write logs as JSON lines instead of text." };
+        var logLevel = CommonOptions.LogLevel();
+        var jsonLogs = CommonOptions.LogJson();
 
         var root = new RootCommand("MMIAdapterCSharp: serves C# MMU packages (description.json + dll) to co-simulators over Thrift (MMIAdapter service).")
         {
@@ -94,7 +84,7 @@ public static class AdapterCommandLine
         {
             var options = new AdapterOptions
             {
-                Address = parse.GetValue(address) ?? new MIPAddress("127.0.0.1", 8900),
+                Address = parse.GetValue(address) ?? DefaultAddress,
                 RegisterAddress = parse.GetValue(register),
                 MmuRoots = parse.GetValue(mmuPaths) ?? [],
                 Register = !parse.GetValue(noRegister),
@@ -119,43 +109,9 @@ public static class AdapterCommandLine
 
     private static TimeSpan Span(double value, Func<double, TimeSpan> unit) => value == 0 ? Timeout.InfiniteTimeSpan : unit(value);
 
-    private static MIPAddress? ParseAddress(ArgumentResult result) => ParseAddress(result, MIPAddress.TryParse);
-
-    private static MIPAddress? ParseListenAddress(ArgumentResult result) => ParseAddress(result, MIPAddress.TryParseListenAddress);
-
-    private delegate bool AddressParser(string? text, [System.Diagnostics.CodeAnalysis.NotNullWhen(true)] out MIPAddress? address, [System.Diagnostics.CodeAnalysis.NotNullWhen(false)] out string? error);
-
-    private static MIPAddress? ParseAddress(ArgumentResult result, AddressParser parse)
-    {
-        var text = result.Tokens.Count > 0 ? result.Tokens[0].Value : string.Empty;
-        if (parse(text, out var parsed, out var error))
-        {
-            return parsed;
-        }
-
-        result.AddError(error);
-        return null;
-    }
-
     private static async Task<int> RunAdapterAsync(AdapterOptions options, LogLevel level, bool json, CancellationToken token)
     {
-        using var loggers = LoggerFactory.Create(builder =>
-        {
-            builder.SetMinimumLevel(level);
-            if (json)
-            {
-                builder.AddJsonConsole(o => o.TimestampFormat = "yyyy-MM-ddTHH:mm:ss.fffZ ");
-            }
-            else
-            {
-                builder.AddSimpleConsole(o =>
-                {
-                    o.SingleLine = true;
-                    o.TimestampFormat = "HH:mm:ss.fff ";
-                    o.ColorBehavior = LoggerColorBehavior.Disabled;
-                });
-            }
-        });
+        using var loggers = CommonOptions.ConsoleLoggers(level, json);
         var logger = loggers.CreateLogger("MMIAdapterCSharp");
         using var stop = CancellationTokenSource.CreateLinkedTokenSource(token);
         using var sigint = PosixSignalRegistration.Create(PosixSignal.SIGINT, Stop);

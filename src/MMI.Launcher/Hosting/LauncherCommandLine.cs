@@ -5,7 +5,7 @@ using MMILauncher.Environment;
 using MMILauncher.Status;
 using MMICSharp.Clients;
 using Microsoft.Extensions.Logging;
-using Microsoft.Extensions.Logging.Console;
+using MMIHosting.CommandLine;
 using MMIStandard;
 
 namespace MMILauncher.Hosting;
@@ -13,6 +13,8 @@ namespace MMILauncher.Hosting;
 /// <summary>The <c>mmi-launcher</c> command line: <c>run</c>, <c>status</c> and <c>env init</c>.</summary>
 public static class LauncherCommandLine
 {
+    private static readonly MIPAddress DefaultRegister = new("127.0.0.1", 9009);
+
     /// <summary>Builds the root command with the <c>run</c>, <c>status</c> and <c>env</c> verbs.</summary>
     /// <returns>The command, ready to parse arguments.</returns>
     public static RootCommand Build()
@@ -36,57 +38,29 @@ public static class LauncherCommandLine
         DefaultValueFactory = _ => defaultValue(),
     };
 
-    private static MIPAddress Value(ParseResult parse, Option<MIPAddress> option, MIPAddress fallback) => parse.GetValue(option) ?? fallback;
-
-    private static Option<MIPAddress> AddressOption(string name, string description, MIPAddress defaultValue, bool listen) => new(name)
-    {
-        Description = $"{description} [default: {defaultValue.Address}:{defaultValue.Port}]",
-        HelpName = "ip:port",
-        CustomParser = result =>
-        {
-            if (result.Tokens.Count == 0)
-            {
-                return defaultValue;
-            }
-
-            var text = result.Tokens[0].Value;
-            var ok = listen ? MIPAddress.TryParseListenAddress(text, out var address, out var error) : MIPAddress.TryParse(text, out address, out error);
-            if (!ok)
-            {
-                result.AddError(error!);
-            }
-
-            return address;
-        },
-    };
-
-    private static Option<LogLevel> LogLevelOption() => new("--log-level")
-    {
-        Description = "Least severe log level written: Trace, Debug, Information, Warning, Error, Critical or None.",
-        DefaultValueFactory = _ => LogLevel.Information,
-    };
+    private static MIPAddress Value(ParseResult parse, Option<MIPAddress?> option, MIPAddress fallback) => parse.GetValue(option) ?? fallback;
 
     private static Command RunCommand()
     {
         var env = EnvironmentOption("The environment folder (Adapters/, Services/, MMUs/); created if missing.", () => "Environment");
-        var address = AddressOption("--address", "Where the register listens, ip:port (port 0 picks a free one).", new MIPAddress("127.0.0.1", 9009), listen: true);
-        var logLevel = LogLevelOption();
+        var address = CommonOptions.Address("--address", "Where the register listens, ip:port (port 0 picks a free one).", DefaultRegister, listen: true);
+        var logLevel = CommonOptions.LogLevel();
         var command = new Command("run", "Start the register and every adapter and service of the environment, show a live status table, stop everything on Ctrl+C.")
         {
             env, address, logLevel,
         };
-        command.SetAction((parse, token) => RunEnvironmentAsync(parse.GetValue(env)!, Value(parse, address, new MIPAddress("127.0.0.1", 9009)), parse.GetValue(logLevel), token));
+        command.SetAction((parse, token) => RunEnvironmentAsync(parse.GetValue(env)!, Value(parse, address, DefaultRegister), parse.GetValue(logLevel), token));
         return command;
     }
 
     private static Command StatusCommand()
     {
-        var register = AddressOption("--register", "The register to ask, ip:port.", new MIPAddress("127.0.0.1", 9009), listen: false);
+        var register = CommonOptions.Address("--register", "The register to ask, ip:port.", DefaultRegister, listen: false);
         var json = new Option<bool>("--json") { Description = "Print JSON instead of the table." };
         var command = new Command("status", "Ask a running register for its adapters, services and MMUs and print the status table.") { register, json };
         command.SetAction(async (parse, token) =>
         {
-            await using var collector = new StatusCollector(Value(parse, register, new MIPAddress("127.0.0.1", 9009)));
+            await using var collector = new StatusCollector(Value(parse, register, DefaultRegister));
             try
             {
                 var snapshot = await collector.CollectAsync(token: token).ConfigureAwait(false);
@@ -136,7 +110,7 @@ public static class LauncherCommandLine
             builder.AddProvider(file);
             if (!inPlace)
             {
-                AddConsole(builder);
+                builder.AddMmiConsole();
             }
         });
         using var stop = CancellationTokenSource.CreateLinkedTokenSource(token);
@@ -183,11 +157,4 @@ public static class LauncherCommandLine
         Console.Out.WriteLine("Stopped.");
         return 0;
     }
-
-    private static void AddConsole(ILoggingBuilder builder) => builder.AddSimpleConsole(o =>
-    {
-        o.SingleLine = true;
-        o.TimestampFormat = "HH:mm:ss.fff ";
-        o.ColorBehavior = LoggerColorBehavior.Disabled;
-    });
 }

@@ -1,12 +1,18 @@
 using System.Text;
-using System.Text.Json;
+using MMIHosting.CommandLine;
+using Newtonsoft.Json;
+using Newtonsoft.Json.Serialization;
 
 namespace MMILauncher.Status;
 
 /// <summary>Renders a <see cref="StatusSnapshot"/> as the text table people read, or as JSON for tools.</summary>
 internal static class StatusTable
 {
-    private static readonly JsonSerializerOptions Json = new() { WriteIndented = true, PropertyNamingPolicy = JsonNamingPolicy.CamelCase };
+    private static readonly JsonSerializerSettings Json = new()
+    {
+        Formatting = Formatting.Indented,
+        ContractResolver = new DefaultContractResolver { NamingStrategy = new CamelCaseNamingStrategy() },
+    };
 
     public static string Render(StatusSnapshot snapshot)
     {
@@ -32,7 +38,7 @@ internal static class StatusTable
         return text.ToString();
     }
 
-    public static string RenderJson(StatusSnapshot snapshot) => JsonSerializer.Serialize(snapshot, Json) + "\n";
+    public static string RenderJson(StatusSnapshot snapshot) => JsonConvert.SerializeObject(snapshot, Json).Replace("\r\n", "\n", StringComparison.Ordinal) + "\n";
 
     private static void AppendTable(StringBuilder text, string[] headers, string[][] rows, string empty)
     {
@@ -42,22 +48,6 @@ internal static class StatusTable
             return;
         }
 
-        var widths = headers.Select((h, i) => Math.Max(h.Length, rows.Max(r => r[i].Length))).ToArray();
-        AppendRow(text, headers, widths);
-        foreach (var row in rows)
-        {
-            AppendRow(text, row, widths);
-        }
-    }
-
-    private static void AppendRow(StringBuilder text, string[] cells, int[] widths)
-    {
-        text.Append("  ");
-        for (var i = 0; i < cells.Length; i++)
-        {
-            text.Append(i == cells.Length - 1 ? cells[i] : cells[i].PadRight(widths[i] + 2));
-        }
-
-        text.Append('\n');
+        text.Append(TextTable.Render(headers, rows, headerRule: false));
     }
 }
