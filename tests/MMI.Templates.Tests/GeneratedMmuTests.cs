@@ -1,5 +1,6 @@
 using System.IO.Compression;
 using System.Text.Json;
+using System.Xml.Linq;
 using MMI.Templates.Tests.Support;
 using MMIPackaging;
 using Xunit.Abstractions;
@@ -18,9 +19,19 @@ public sealed class GeneratedMmuTests(AuthoringKit kit, ITestOutputHelper output
         Assert.Contains($"<PackageReference Include=\"MMI.Build\" Version=\"{kit.Version}\" PrivateAssets=\"all\" />", project);
         Assert.False(File.Exists(Path.Combine(kit.ProjectDirectory, "description.json")), "the template must not ship a description.json");
 
-        // Restored from the local feed into the kit's own packages folder, never from the user's.
+        // Restored from the local feed: this run's version exists nowhere else.
         Assert.True(Directory.Exists(Path.Combine(kit.Packages, "mmicsharp", kit.Version)), kit.Log);
         Assert.True(Directory.Exists(Path.Combine(kit.Packages, "mmi.build", kit.Version)), kit.Log);
+    }
+
+    [Fact]
+    public void The_feed_option_writes_a_nuget_config_that_takes_our_packages_from_the_feed_only()
+    {
+        var config = XDocument.Load(Path.Combine(kit.SolutionDirectory, "nuget.config"));
+        var sources = config.Descendants("packageSources").Elements("add").ToDictionary(a => (string)a.Attribute("key")!, a => (string)a.Attribute("value")!);
+        Assert.Equal(kit.Feed, sources["mmi-kit"]);
+        var mapped = config.Descendants("packageSource").Single(p => (string?)p.Attribute("key") == "mmi-kit").Elements("package").Select(p => (string)p.Attribute("pattern")!);
+        Assert.Equal(["MMIStandard", "MMICSharp", "MMI.Build", "MMI.Templates"], mapped);
     }
 
     [Fact]

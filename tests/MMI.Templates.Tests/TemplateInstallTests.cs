@@ -16,7 +16,7 @@ public sealed class TemplateInstallTests(AuthoringKit kit)
         Directory.CreateDirectory(work);
         kit.Step(DotNet.Succeed(work, TimeSpan.FromMinutes(2), "new", "install", folder, "--debug:custom-hive", hive));
         kit.Step(DotNet.Succeed(work, TimeSpan.FromMinutes(2), "new", "mmi-mmu", "-n", AuthoringKit.MmuName, "--motion-type", AuthoringKit.MotionType,
-            "--author-name", AuthoringKit.Author, "--vendor-domain", AuthoringKit.VendorDomain, "--debug:custom-hive", hive));
+            "--author-name", AuthoringKit.Author, "--vendor-domain", AuthoringKit.VendorDomain, "--mmi-version", kit.Version, "--feed", kit.Feed, "--debug:custom-hive", hive));
 
         var fromFolder = Files(Path.Combine(work, AuthoringKit.MmuName));
         var fromPackage = Files(kit.SolutionDirectory);
@@ -31,9 +31,20 @@ public sealed class TemplateInstallTests(AuthoringKit kit)
         }
     }
 
-    // What the template wrote: everything but the build's output and the nuget.config the kit added.
+    [Fact]
+    public void Without_a_feed_no_nuget_config_is_written()
+    {
+        var work = Path.Combine(kit.Root, "without-feed");
+        Directory.CreateDirectory(work);
+        kit.Step(DotNet.Succeed(work, TimeSpan.FromMinutes(2), "new", "mmi-mmu", "-n", AuthoringKit.MmuName, "--debug:custom-hive", kit.Hive));
+
+        Assert.True(File.Exists(Path.Combine(work, AuthoringKit.MmuName, $"{AuthoringKit.MmuName}.sln")));
+        Assert.False(File.Exists(Path.Combine(work, AuthoringKit.MmuName, "nuget.config")));
+    }
+
+    // What the template wrote: everything but the build's output.
     private static Dictionary<string, string> Files(string root) => Directory.EnumerateFiles(root, "*", SearchOption.AllDirectories)
         .Select(f => Path.GetRelativePath(root, f).Replace('\\', '/'))
-        .Where(f => f != "nuget.config" && !f.Split('/').Any(part => part is "bin" or "obj" or "TestResults"))
+        .Where(f => !f.Split('/').Any(part => part is "bin" or "obj" or "TestResults"))
         .ToDictionary(f => f, f => File.ReadAllText(Path.Combine(root, f)));
 }

@@ -32,21 +32,18 @@ public sealed class AuthoringKit : IDisposable
     {
         Root = Path.Combine(Path.GetTempPath(), "mmi-templates-tests", Guid.NewGuid().ToString("N"));
         Directory.CreateDirectory(Root);
-        Version = RepositoryVersion();
+        // A version of this run's own, as the guide suggests for repacking: NuGet never reads a feed again for a version
+        // its packages folder holds, so a plain 0.1.0 could be a stale copy from an earlier build.
+        Version = $"{RepositoryVersion()}-kit.{Guid.NewGuid().ToString("N")[..8]}";
         Directory.CreateDirectory(Feed);
         Directory.CreateDirectory(Work);
 
-        // Release, like a published package; the tests' own Debug build output is left alone.
-        foreach (var project in new[] { "src/MMIStandard", "src/MMICSharp", "src/MMI.Build", "templates/MMI.Templates" })
-        {
-            Step(DotNet.Succeed(RepositoryPaths.Root, PackTimeout, "pack", project, "-c", "Release", "-o", Feed, "--disable-build-servers"));
-        }
-
-        UserPackages = ReadGlobalPackagesFolder();
+        // The guide's one command: every package of the kit into the folder feed, in Release like a published package.
+        Step(DotNet.Succeed(RepositoryPaths.Root, PackTimeout, "pack", "MMI.sln", "-c", "Release", "-o", Feed, $"-p:Version={Version}", "--disable-build-servers"));
+        Packages = ReadGlobalPackagesFolder();
         Step(DotNet.Succeed(Work, ShortTimeout, "new", "install", TemplatePackage, "--debug:custom-hive", Hive));
         Step(DotNet.Succeed(Work, ShortTimeout, "new", "mmi-mmu", "-n", MmuName, "--motion-type", MotionType,
-            "--author-name", Author, "--vendor-domain", VendorDomain, "--debug:custom-hive", Hive));
-        File.WriteAllText(Path.Combine(SolutionDirectory, "nuget.config"), NuGetConfig(Feed, Packages, UserPackages));
+            "--author-name", Author, "--vendor-domain", VendorDomain, "--mmi-version", Version, "--feed", Feed, "--debug:custom-hive", Hive));
         Build = DotNet.Succeed(SolutionDirectory, BuildTimeout, "build", $"{MmuName}.sln", "--disable-build-servers");
         Step(Build);
     }
@@ -54,7 +51,7 @@ public sealed class AuthoringKit : IDisposable
     /// <summary>The temp folder everything lives in.</summary>
     public string Root { get; }
 
-    /// <summary>Our Version (Directory.Build.props): every package is packed with it.</summary>
+    /// <summary>The version every package of this run is packed with: our Version (Directory.Build.props) with a prerelease label of the run.</summary>
     public string Version { get; }
 
     /// <summary>The local folder feed with our packages.</summary>
@@ -63,14 +60,11 @@ public sealed class AuthoringKit : IDisposable
     /// <summary>The template hive, so the user's installed templates are not touched.</summary>
     public string Hive => Path.Combine(Root, "hive");
 
-    /// <summary>The restore's own packages folder: no stale copy of our packages is read from or written to the user's.</summary>
-    public string Packages => Path.Combine(Root, "packages");
+    /// <summary>The user's global packages folder, where the restore puts our packages (under this run's version).</summary>
+    public string Packages { get; }
 
     /// <summary>Where the MMU is created (the user's working folder).</summary>
     public string Work => Path.Combine(Root, "work");
-
-    /// <summary>The user's global packages folder, used as a read-only source of third-party packages.</summary>
-    public string UserPackages { get; }
 
     public string TemplatePackage => Path.Combine(Feed, $"MMI.Templates.{Version}.nupkg");
 
@@ -92,41 +86,6 @@ public sealed class AuthoringKit : IDisposable
     /// <summary>What the fixture ran and how long each step took, for failure messages.</summary>
     public string Log => string.Join('\n', _log);
 
-    /// <summary>
-    /// A nuget.config for the generated solution: our packages only from <paramref name="feed"/> (package source
-    /// mapping, so a package of the same name on a public registry is never taken), everything else from the user's
-    /// packages folder, restored into <paramref name="packages"/>.
-    /// </summary>
-    /// <remarks>
-    /// The user's folder is a source, not a fallbackPackageFolders entry: NuGet takes a package from a fallback folder
-    /// before asking any source, so a stale MMICSharp of the same version left there by an earlier build would win
-    /// over the freshly packed one.
-    /// </remarks>
-    public static string NuGetConfig(string feed, string packages, string userPackages) => $"""
-        <?xml version="1.0" encoding="utf-8"?>
-        <configuration>
-          <config>
-            <add key="globalPackagesFolder" value="{packages}" />
-          </config>
-          <packageSources>
-            <clear />
-            <add key="mmi-local" value="{feed}" />
-            <add key="user-packages" value="{userPackages}" />
-          </packageSources>
-          <packageSourceMapping>
-            <packageSource key="mmi-local">
-              <package pattern="MMIStandard" />
-              <package pattern="MMICSharp" />
-              <package pattern="MMI.Build" />
-              <package pattern="MMI.Templates" />
-            </packageSource>
-            <packageSource key="user-packages">
-              <package pattern="*" />
-            </packageSource>
-          </packageSourceMapping>
-        </configuration>
-        """;
-
     /// <summary>The <c>&lt;Version&gt;</c> of Directory.Build.props.</summary>
     public static string RepositoryVersion()
     {
@@ -140,7 +99,17 @@ public sealed class AuthoringKit : IDisposable
 
     public void Dispose()
     {
-        // A template hive and a packages folder are a few hundred MB; leave nothing behind in the user's temp folder.
+        // A template hive is a few hundred MB; leave nothing behind in the user's temp folder, nor this run's versions of
+        // our packages in the user's packages folder.
+        foreach (var id in new[] { "mmistandard", "mmicsharp", "mmi.build", "mmi.templates" })
+        {
+            var restored = Path.Combine(Packages, id, Version.ToLowerInvariant());
+            if (Directory.Exists(restored))
+            {
+                Directory.Delete(restored, recursive: true);
+            }
+        }
+
         try
         {
             Directory.Delete(Root, recursive: true);
@@ -155,14 +124,7 @@ public sealed class AuthoringKit : IDisposable
 
     private string ReadGlobalPackagesFolder()
     {
-        // The child processes run without NUGET_PACKAGES (it would override the generated nuget.config), so the
-        // folder it names has to be read here.
-        var fromEnvironment = Environment.GetEnvironmentVariable("NUGET_PACKAGES");
-        if (!string.IsNullOrWhiteSpace(fromEnvironment))
-        {
-            return fromEnvironment;
-        }
-
+        // Asked the way the child processes see it (they run without the test host's NUGET_PACKAGES).
         var result = DotNet.Succeed(Root, ShortTimeout, "nuget", "locals", "global-packages", "--list");
         Step(result);
         const string Prefix = "global-packages:";
