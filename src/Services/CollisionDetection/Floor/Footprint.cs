@@ -28,11 +28,22 @@ public enum FootprintKind
 public sealed class Footprint
 {
     private readonly Vector2D[] _vertices;
+    private readonly Vector2D[] _edges;
+    private readonly double[] _inverseEdgeLengthSquared;
 
     private Footprint(FootprintKind kind, Vector2D[] vertices, Vector2D start, Vector2D end, double radius, Rect2D bounds)
     {
         Kind = kind;
         _vertices = vertices;
+        _edges = new Vector2D[vertices.Length];
+        _inverseEdgeLengthSquared = new double[vertices.Length];
+        for (var i = 0; i < vertices.Length; i++)
+        {
+            _edges[i] = vertices[i + 1 == vertices.Length ? 0 : i + 1] - vertices[i];
+            var l = _edges[i].LengthSquared;
+            _inverseEdgeLengthSquared[i] = l > 1e-30 ? 1 / l : 0;
+        }
+
         SegmentStart = start;
         SegmentEnd = end;
         Radius = radius;
@@ -165,30 +176,29 @@ public sealed class Footprint
             return Math.Max(0, PointSegmentDistance(p, SegmentStart, SegmentEnd) - Radius);
         }
 
+        // One pass: the point is inside when it is on the inner side of every edge; otherwise the nearest edge point
+        // is the answer. Squared distances until the end, so there is one square root per call.
         var inside = true;
-        for (var i = 0; i < _vertices.Length; i++)
+        var best = double.PositiveInfinity;
+        var last = _vertices.Length - 1;
+        for (var i = 0; i <= last; i++)
         {
             var a = _vertices[i];
-            var b = _vertices[i + 1 == _vertices.Length ? 0 : i + 1];
-            if (Vector2D.Cross(b - a, p - a) < 0)
+            var e = _edges[i];
+            var wx = p.X - a.X;
+            var wz = p.Z - a.Z;
+            if ((e.X * wz) - (e.Z * wx) < 0)
             {
                 inside = false;
-                break;
             }
+
+            var t = Math.Clamp(((wx * e.X) + (wz * e.Z)) * _inverseEdgeLengthSquared[i], 0, 1);
+            var dx = wx - (e.X * t);
+            var dz = wz - (e.Z * t);
+            best = Math.Min(best, (dx * dx) + (dz * dz));
         }
 
-        if (inside)
-        {
-            return 0;
-        }
-
-        var best = double.PositiveInfinity;
-        for (var i = 0; i < _vertices.Length; i++)
-        {
-            best = Math.Min(best, PointSegmentDistance(p, _vertices[i], _vertices[i + 1 == _vertices.Length ? 0 : i + 1]));
-        }
-
-        return best;
+        return inside ? 0 : Math.Sqrt(best);
     }
 
     /// <summary>The distance from the segment <paramref name="a"/> → <paramref name="b"/> to the region (metres); 0 when

@@ -69,6 +69,9 @@ public sealed class OccupancyGrid
 
     internal bool IsBlocked(int index) => _blocked[index] != 0;
 
+    /// <summary>Copies the cells' blocked flags (1 blocked, 0 free) into the start of <paramref name="target"/>.</summary>
+    internal void CopyBlocked(byte[] target) => Array.Copy(_blocked, target, _blocked.Length);
+
     /// <summary>Whether every point of the segment lies in a free cell (each cell it passes through is free), so that
     /// every point of it keeps the avatar's radius.</summary>
     internal bool LineOfSight(Vector2D a, Vector2D b)
@@ -144,17 +147,43 @@ public sealed class OccupancyGrid
             var c1 = Math.Min(columns - 1, (int)Math.Floor(((reach.MaxX - grid.OriginX) / resolution) - 0.5));
             var r0 = Math.Max(0, (int)Math.Ceiling(((reach.MinZ - grid.OriginZ) / resolution) - 0.5));
             var r1 = Math.Min(rows - 1, (int)Math.Floor(((reach.MaxZ - grid.OriginZ) / resolution) - 0.5));
+            // The footprint grown by the margin is convex, so each row's blocked cells form one run: find its two
+            // ends from outside and fill between them. The distance changes by at most the step along the row, so a
+            // cell at distance d lets the scan skip the (d − margin) / resolution cells that cannot be blocked.
             for (var r = r0; r <= r1; r++)
             {
-                var rowStart = r * columns;
                 var z = grid.OriginZ + ((r + 0.5) * resolution);
-                for (var c = c0; c <= c1; c++)
+                var left = c0;
+                while (left <= c1)
                 {
-                    if (blocked[rowStart + c] == 0 && footprint.DistanceTo(new Vector2D(grid.OriginX + ((c + 0.5) * resolution), z)) < margin)
+                    var d = footprint.DistanceTo(new Vector2D(grid.OriginX + ((left + 0.5) * resolution), z));
+                    if (d < margin)
                     {
-                        blocked[rowStart + c] = 1;
+                        break;
                     }
+
+                    left += 1 + (int)Math.Min(columns, Math.Floor((d - margin) / resolution));
                 }
+
+                if (left > c1)
+                {
+                    continue;
+                }
+
+                var right = c1;
+                while (right > left)
+                {
+                    var d = footprint.DistanceTo(new Vector2D(grid.OriginX + ((right + 0.5) * resolution), z));
+                    if (d < margin)
+                    {
+                        break;
+                    }
+
+                    right -= 1 + (int)Math.Min(columns, Math.Floor((d - margin) / resolution));
+                }
+
+                right = Math.Max(right, left);
+                Array.Fill(blocked, (byte)1, (r * columns) + left, right - left + 1);
             }
         }
 

@@ -6,14 +6,15 @@ namespace MMIServices.PathPlanning.Planning;
 
 /// <summary>
 /// Plans a walk on the floor plane around obstacle footprints, keeping the avatar's radius from all of them: an
-/// <see cref="OccupancyGrid"/> over the scene, A* on its free cells (8-connected), then the path pulled straight
+/// <see cref="OccupancyGrid"/> over the scene, jump point search (A* pruned to the cells where a shortest path may turn) on its free cells (8-connected), then the path pulled straight
 /// wherever a straight segment stays in free cells. Pure and thread-safe: every call builds its own grid.
 /// </summary>
 /// <remarks>
 /// <para>Guarantees: every point of a returned path keeps at least <see cref="PathPlanningOptions.AvatarRadius"/> from
 /// every footprint (see <see cref="OccupancyGrid"/>), except the first leg when the start was snapped out of an
-/// obstacle; and the path is never longer than the shortest 8-connected path through the same grid (from the start
-/// through the cell centres to the goal), because straightening only replaces corners by shortcuts.</para>
+/// obstacle; and the path is at most <see cref="PathPlanningOptions.SearchWeight"/> (default 1) times as long as
+/// the shortest 8-connected path through the same grid (from the start through the cell centres to the goal),
+/// because the weighted search keeps that bound and straightening only replaces corners by shortcuts.</para>
 /// <para>Start and goal: a point whose own cell is free is used as it is. A point that is free but whose cell is
 /// blocked (it lies within half a cell of the inflated boundary) is joined to the nearest free cell whose centre it
 /// sees with the avatar's clearance. A point inside an obstacle inflated by the radius is snapped to the centre of
@@ -26,6 +27,11 @@ namespace MMIServices.PathPlanning.Planning;
 /// </remarks>
 public static class PathPlanner
 {
+
+    // How many points past the last visible one the straightening still tries: a path that bends around an obstacle
+    // often sees farther ahead again after a few blocked points.
+    private const int Lookahead = 12;
+
     /// <summary>Plans a path.</summary>
     /// <param name="start">Where the walk starts (world X, Z, metres).</param>
     /// <param name="goal">Where it ends.</param>
@@ -59,7 +65,7 @@ public static class PathPlanner
         }
 
         var cells = (long)grid.Columns * grid.Rows;
-        var index = new FloorIndex(obstacles);
+        var index = new Lazy<FloorIndex>(() => new FloorIndex(obstacles), LazyThreadSafetyMode.None);
         var from = Anchor(start, grid, index, options);
         if (from.Cell < 0)
         {
@@ -80,7 +86,7 @@ public static class PathPlanner
         }
         else
         {
-            var path = GridSearch.Search(grid, from.Cell, to.Cell, deadline, cancellationToken, out expanded, out var timedOut);
+            var path = GridSearch.Search(grid, from.Cell, to.Cell, options.SearchWeight, deadline, cancellationToken, out expanded, out var timedOut);
             if (path is null)
             {
                 return timedOut
@@ -184,7 +190,7 @@ public static class PathPlanner
 
     /// <summary>Where the path leaves from (or arrives at) <paramref name="point"/>: its cell, the path's end point, an
     /// optional cell centre joining a free point in a blocked cell to the grid, or the obstacle blocking it.</summary>
-    private static (int Cell, Vector2D Point, Vector2D? Connector, bool Snapped, FloorObstacle? Blocker) Anchor(Vector2D point, OccupancyGrid grid, FloorIndex index, PathPlanningOptions options)
+    private static (int Cell, Vector2D Point, Vector2D? Connector, bool Snapped, FloorObstacle? Blocker) Anchor(Vector2D point, OccupancyGrid grid, Lazy<FloorIndex> lazyIndex, PathPlanningOptions options)
     {
         var (column, row) = grid.CellOf(point);
         if (!grid.IsBlocked(column, row))
@@ -192,6 +198,7 @@ public static class PathPlanner
             return ((row * grid.Columns) + column, point, null, false, null);
         }
 
+        var index = lazyIndex.Value;
         var radius = options.AvatarRadius;
         var (blocker, distance) = index.Nearest(point, radius);
         var inside = blocker is not null && distance < radius;
@@ -234,32 +241,41 @@ public static class PathPlanner
         return (-1, point, null, false, blocker ?? index.Nearest(point, radius + grid.Resolution).Obstacle);
     }
 
-    /// <summary>Greedy string pulling: from each kept corner, skip ahead as far as a straight segment stays in free cells.</summary>
+    /// <summary>String pulling: from each kept corner, jump to the farthest later point a straight segment in free
+    /// cells reaches, looking up to <see cref="Lookahead"/> points past the last one seen; twice, so the second pass
+    /// also cuts the corners the first one kept.</summary>
     private static List<Vector2D> Straighten(List<Vector2D> points, OccupancyGrid grid)
     {
-        if (points.Count <= 2)
+        for (var pass = 0; pass < 2 && points.Count > 2; pass++)
         {
-            return points;
-        }
-
-        var result = new List<Vector2D> { points[0] };
-        var anchor = 0;
-        var i = 1;
-        while (i < points.Count - 1)
-        {
-            if (grid.LineOfSight(points[anchor], points[i + 1]))
+            var result = new List<Vector2D> { points[0] };
+            var anchor = 0;
+            while (anchor < points.Count - 1)
             {
-                i++;
-                continue;
+                // The next point is always reachable: consecutive points are the search's own steps or a checked leg.
+                var best = anchor + 1;
+                var misses = 0;
+                for (var j = anchor + 2; j < points.Count && misses < Lookahead; j++)
+                {
+                    if (grid.LineOfSight(points[anchor], points[j]))
+                    {
+                        best = j;
+                        misses = 0;
+                    }
+                    else
+                    {
+                        misses++;
+                    }
+                }
+
+                result.Add(points[best]);
+                anchor = best;
             }
 
-            result.Add(points[i]);
-            anchor = i;
-            i = anchor + 1;
+            points = result;
         }
 
-        result.Add(points[^1]);
-        return result;
+        return points;
     }
 
     private static List<Vector2D> Deduplicate(List<Vector2D> points)

@@ -23,6 +23,9 @@ public sealed record PathPlanningOptions
     /// <summary>How far a start or goal inside an obstacle is moved to free space at most, when none is given (metres).</summary>
     public const double DefaultSnapDistance = 0.5;
 
+    /// <summary>The search weight when none is given: 1, the shortest cell path.</summary>
+    public const double DefaultSearchWeight = 1;
+
     /// <summary>The most grid cells one query may use when none is given (about 16 MB of working memory).</summary>
     public const int DefaultMaxCells = 2_000_000;
 
@@ -49,6 +52,11 @@ public sealed record PathPlanningOptions
     /// <summary>The time one query may take (default 1 s); a query that runs out answers
     /// <see cref="PathPlanningStatus.TimedOut"/>.</summary>
     public TimeSpan TimeBudget { get; init; } = TimeSpan.FromSeconds(1);
+
+    /// <summary>The weight w ≥ 1 on A*'s heuristic (default <see cref="DefaultSearchWeight"/>): the cell path found is at
+    /// most w times as long as the shortest 8-connected one through the grid, and straightening only shortens it;
+    /// 1 finds the shortest cell path, larger values expand fewer cells in cluttered scenes.</summary>
+    public double SearchWeight { get; init; } = DefaultSearchWeight;
 
     /// <summary>The most grid cells one query may use (default <see cref="DefaultMaxCells"/>). A scene larger than that at
     /// <see cref="Resolution"/> is searched in the largest window around start and goal that fits.</summary>
@@ -92,6 +100,7 @@ public sealed record PathPlanningOptions
         Check(SnapDistance >= 0 && SnapDistance <= 100, nameof(SnapDistance), "0 to 100 m");
         Check(TimeBudget > TimeSpan.Zero, nameof(TimeBudget), "a positive time");
         Check(MaxCells >= 16, nameof(MaxCells), "at least 16");
+        Check(SearchWeight >= 1 && SearchWeight <= 10, nameof(SearchWeight), "1 to 10");
     }
 
     private static void Check(bool ok, string name, string expected)
