@@ -46,7 +46,8 @@ internal static class Program
         };
         var options = PathPlanningOptions.FromProperties(properties);
         var floorScene = FloorScene.Build(scene, options.Band);
-        Say($"Kinds: {string.Join(", ", obstacles.GroupBy(o => o.Kind, StringComparer.Ordinal).Select(g => $"{g.Count()} {g.Key}es".Replace("boxes", "boxes", StringComparison.Ordinal)))}; {floorScene.Obstacles.Count} collider parts reach into the band {Bottom}–{Top} m");
+        var kinds = obstacles.GroupBy(o => o.Kind, StringComparer.Ordinal).Select(g => $"{g.Count()} {(string.Equals(g.Key, "box", StringComparison.Ordinal) ? "boxes" : g.Key + "s")}");
+        Say($"Obstacles: {string.Join(", ", kinds)}; {floorScene.Obstacles.Count} of them reach into the band {Bottom}–{Top} m (the others are overhead), plus the floor slab");
 
         var service = new PathPlanningService();
         var random = new Random(seed + 1);
