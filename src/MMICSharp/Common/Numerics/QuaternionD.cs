@@ -219,4 +219,12 @@ public readonly record struct QuaternionD(double X, double Y, double Z, double W
     /// <summary>Copies this quaternion into a new IDL quaternion.</summary>
     /// <returns>A new <see cref="global::MMIStandard.MQuaternion"/> with the same components.</returns>
     public global::MMIStandard.MQuaternion ToMQuaternion() => new(X, Y, Z, W);
+
+    /// <summary>The components, e.g. <c>(X 0, Y 0.7071, Z 0, W 0.7071)</c>, invariant culture.</summary>
+    /// <returns>The text.</returns>
+    /// <remarks>
+    /// Written out because the record's generated one would print every property, and <see cref="Conjugate"/> and
+    /// <see cref="Inverse"/> are quaternions themselves: printing one recursed until the stack overflowed.
+    /// </remarks>
+    public override string ToString() => string.Create(System.Globalization.CultureInfo.InvariantCulture, $"(X {X}, Y {Y}, Z {Z}, W {W})");
 }

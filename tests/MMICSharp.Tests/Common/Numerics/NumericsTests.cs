@@ -238,4 +238,10 @@ public class NumericsTests
         Assert.Throws<ArgumentNullException>(() => Vector3D.From(null!));
         Assert.Throws<ArgumentNullException>(() => QuaternionD.From(null!));
     }
+
+    [Fact]
+    public void A_quaternion_prints_its_components()
+    {
+        Assert.Equal("(X 0, Y 0.5, Z 0, W -1)", new QuaternionD(0, 0.5, 0, -1).ToString());
+    }
 }
