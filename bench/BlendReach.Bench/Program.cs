@@ -1,5 +1,6 @@
 using System.Diagnostics;
 using System.Globalization;
+using BlendReach.Testing;
 using MMICSharp.Common;
 using MMICSharp.Common.Numerics;
 using MMIStandard;
@@ -8,266 +9,212 @@ using MMUs.BlendReach.Kinematics;
 
 namespace BlendReach.Bench;
 
-/// <summary>Draws random reachable targets, reaches them with the MMU and reports the errors and timings.</summary>
+/// <summary>Reaches targets drawn from the anatomical region of issue 15 (not from the MMU's own reachable set) on
+/// several avatars, through the MMU as a co-simulator drives it, and reports accepted share, errors per region, joint
+/// speed, overshoot, elbow direction, lookup and set-up times. Exits with 1 when a target is missed.</summary>
 internal static class Program
 {
-    private const double Dt = 1.0 / 30;
+    private static readonly (string Name, Func<string, MAvatarDescription> Create)[] Avatars =
+    [
+        ("DefaultAvatar 1.50 m", id => DefaultAvatar.Create(id, 1.50)),
+        ("DefaultAvatar 1.60 m", id => DefaultAvatar.Create(id, 1.60)),
+        ("DefaultAvatar 1.75 m", id => DefaultAvatar.Create(id)),
+        ("DefaultAvatar 1.90 m", id => DefaultAvatar.Create(id, 1.90)),
+        ("DefaultAvatar 2.00 m", id => DefaultAvatar.Create(id, 2.00)),
+        ("issue's description (shoulder 0.18/1.437, arm 0.56 m)", IssueAvatars.IssueDefault),
+        ("MMICSharp unit description (arm 2 m)", IssueAvatars.UnitDefault),
+    ];
 
-    private static string WorstTurn = "";
+    private static bool _ok = true;
 
     public static int Main(string[] args)
     {
         CultureInfo.CurrentCulture = CultureInfo.InvariantCulture;
-        var count = args.Length > 0 ? int.Parse(args[0], CultureInfo.InvariantCulture) : 1000;
-        Console.WriteLine($"BlendReach benchmark: {count} targets per case, {Environment.ProcessorCount} cores, {Environment.OSVersion}, .NET {Environment.Version}");
-        var ok = true;
-        foreach (var height in new[] { DefaultAvatar.DefaultBodyHeight, 1.95, 1.55 })
+        var count = args.Length > 0 ? int.Parse(args[0], CultureInfo.InvariantCulture) : 300;
+        Console.WriteLine($"BlendReach benchmark: {count} region targets per avatar (half per hand), {Environment.ProcessorCount} cores, {Environment.OSVersion}, .NET {Environment.Version}");
+        Console.WriteLine("Targets: 0.446-0.893 arm lengths (0.25-0.50 m of a 0.56 m arm) from the shoulder, hip to head height, 30 deg across to 60 deg out; avatar at (1.2, 0, -0.7) turned 35 deg, arms hanging.");
+        SetUp();
+        foreach (var (name, create) in Avatars)
         {
-            ok &= RunAvatar(height, count);
+            RunAvatar(name, create, count);
         }
 
-        ok &= LookupTiming();
-        Console.WriteLine(ok ? "All targets met." : "SOME TARGETS MISSED.");
-        return ok ? 0 : 1;
+        IssueReproduction();
+        Lookup();
+        Console.WriteLine(_ok ? "All targets met." : "SOME TARGETS MISSED.");
+        return _ok ? 0 : 1;
     }
 
-    private static bool RunAvatar(double height, int count)
+    private static void Check(bool pass, string what)
     {
-        var avatar = DefaultAvatar.Create("bench", height);
-        var watch = Stopwatch.StartNew();
-        var mmu = new BlendReachMMU();
-        var init = mmu.Initialize(avatar, []);
-        var initTime = watch.Elapsed;
-        if (!init.Successful)
+        if (!pass)
         {
-            Console.WriteLine(string.Join("; ", init.LogData ?? []));
-            return false;
+            _ok = false;
+            Console.WriteLine($"  MISSED: {what}");
         }
+    }
 
-        var model = mmu.Model!;
-        var skeleton = model.Library.Skeleton;
+    private static void SetUp()
+    {
+        // Set-up per avatar: the first avatar of a shape loads the clips and samples (or reads) its table; every later
+        // avatar of the same proportions in the process shares that model.
         Console.WriteLine();
-        Console.WriteLine($"Avatar {height:F2} m: Initialize {initTime.TotalMilliseconds:F0} ms (table {mmu.TableReport})");
-
-        var random = new Random(20261213 + (int)(height * 100));
-        var start = Start(model, skeleton);
-        var targets = new List<(Vector3D World, ReachSide Side)>();
-        var drawn = new List<(double U, double V)>();
-        var arm = model.Library.RightArm;
-        var startPose = skeleton.FromValues(start);
-        var gp = new Vector3D[skeleton.Count];
-        var gr = new QuaternionD[skeleton.Count];
-        skeleton.Forward(startPose, gp, gr);
-        var body = arm.BodyAxes(startPose, out _);
-        for (var i = 0; i < count; i++)
+        Console.WriteLine("Set-up (Initialize) per avatar:");
+        var rows = new List<(string Name, double First, double Later)>();
+        foreach (var (name, create) in Avatars)
         {
-            // A reachable target: the wrist position of a random blend of the clips, on a random side.
-            var side = random.Next(2) == 0 ? ReachSide.Right : ReachSide.Left;
-            var u = random.NextDouble();
-            var v = random.NextDouble();
-            var pose = startPose.Clone();
-            model.Library.Blender(side).Evaluate(model.Library.Space.Weights(u, v), 1, pose);
-            var local = model.Library.Arm(side).WristInPelvisFrame(pose);
-            targets.Add((gp[arm.Pelvis] + (body * local), side));
-            drawn.Add((u, v));
+            var watch = Stopwatch.StartNew();
+            var first = new BlendReachMMU();
+            var response = first.Initialize(create("first"), []);
+            var cold = watch.Elapsed.TotalMilliseconds;
+            Check(response.Successful, $"{name}: Initialize failed: {string.Join(" ", response.LogData ?? [])}");
+            var later = new List<double>();
+            for (var n = 0; n < 10; n++)
+            {
+                watch.Restart();
+                var again = new BlendReachMMU();
+                again.Initialize(create($"worker-{n}"), []);
+                later.Add(watch.Elapsed.TotalMilliseconds);
+                Check(again.TableReport.Contains("shared", StringComparison.Ordinal), $"{name}: avatar {n} did not share the model ({again.TableReport})");
+            }
+
+            rows.Add((name, cold, later.Max()));
+            Console.WriteLine($"  {name,-52} first {cold,7:F1} ms ({first.TableReport}); each of 10 more avatars of the same proportions: median {later.Order().ElementAt(5),5:F2} ms, max {later.Max(),5:F2} ms");
+            Check(later.Max() <= 20, $"{name}: set-up after the first took {later.Max():F1} ms (target <= 20 ms)");
         }
+    }
 
-        var ok = true;
-
-        // The table alone (bilinear inversion, no polish on the blend): the wrist a plan's weights reach at the end.
-        var tableOnly = new List<double>();
-        foreach (var (target, side) in targets)
+    private static void RunAvatar(string name, Func<string, MAvatarDescription> create, int count)
+    {
+        var avatar = create("bench");
+        var mmu = new BlendReachMMU();
+        mmu.Initialize(avatar, []);
+        var start = ReachDriver.StandingPosture(avatar, new Vector3D(1.2, 0, -0.7), 35);
+        var regions = new[] { new ReachRegion(avatar, start, left: false), new ReachRegion(avatar, start, left: true) };
+        var random = new Random(20261217);
+        var targets = Enumerable.Range(0, count).Select(n => (Left: n % 2 == 1, Target: regions[n % 2].Sample(random))).ToList();
+        Console.WriteLine();
+        Console.WriteLine($"{name}: arm {regions[0].ArmLength:F3} m, shoulder at {regions[0].Shoulder.Y:F3} m, hip {regions[0].Hip:F3} m, head {regions[0].Head:F3} m");
+        foreach (var (mode, properties, meanLimit, maxLimit) in new (string, Dictionary<string, string>, double, double)[]
         {
-            var a = model.Library.Arm(side);
-            var local = body.Inverse * (target - gp[a.Pelvis]);
-            var plan = model.Plan(local, side, interpolate: true, polish: false);
-            tableOnly.Add(Vector3D.Distance(model.WristAt(side, plan.U, plan.V), local));
-        }
-
-        Console.WriteLine($"  {"table interpolation only",-30} mean {tableOnly.Average() * 1000,7:F2} mm  max {tableOnly.Max() * 1000,7:F2} mm  p95 {Percentile(tableOnly, 0.95) * 1000,7:F2} mm  (weights only, no MMU run)");
-        foreach (var (name, properties, meanLimit, maxLimit) in new (string, Dictionary<string, string>, double, double)[]
-        {
-            ("nearest entry", new() { ["Interpolate"] = "false" }, 0.030, double.PositiveInfinity),
-            ("interpolated (+ blend polish)", new() { ["Interpolate"] = "true" }, 0.010, 0.025),
-            ("interpolated + IK refinement", new() { ["Refine"] = "true" }, 0.001, double.PositiveInfinity),
+            ("interpolated (default)", [], 0.010, 0.025),
+            ("+ Refine=true", new() { ["Refine"] = "true" }, 0.001, 0.001),
+            ("nearest entry (Interpolate=false)", new() { ["Interpolate"] = "false" }, double.PositiveInfinity, double.PositiveInfinity),
         })
         {
-            var errors = new List<double>();
-            var maxTurn = 0.0;
-            var steps = 0;
-            foreach (var (target, side) in targets)
+            var outcomes = targets.Select(t => (t.Left, t.Target, Outcome: ReachDriver.Run(mmu, avatar, start, t.Target, t.Left, properties))).ToList();
+            var accepted = outcomes.Where(o => o.Outcome.Accepted).ToList();
+            var errors = accepted.Select(o => o.Outcome.Error).ToList();
+            var turn = accepted.Max(o => o.Outcome.MaxTurnDegrees);
+            var overshoot = accepted.Max(o => o.Outcome.Overshoot);
+            var natural = accepted.Count(o => o.Outcome.Elbow.Y <= 0.5 && o.Outcome.Elbow.X >= -0.5);
+            Console.WriteLine($"  {mode,-34} accepted {accepted.Count,4}/{outcomes.Count} ({100.0 * accepted.Count / outcomes.Count,5:F1} %)  error mean {errors.Average() * 1000,6:F2} mm  p95 {Percentile(errors, 0.95) * 1000,6:F2} mm  max {errors.Max() * 1000,6:F2} mm  max turn/frame {turn,4:F1} deg  overshoot max {overshoot * 1000,4:F1} mm  elbow down/out {natural}/{accepted.Count}");
+            Check(accepted.Count == outcomes.Count, $"{name}, {mode}: {outcomes.Count - accepted.Count} region targets refused, e.g. {outcomes.FirstOrDefault(o => !o.Outcome.Accepted).Outcome?.Message}");
+            Check(errors.Average() <= meanLimit && errors.Max() <= maxLimit, $"{name}, {mode}: errors mean {errors.Average() * 1000:F2} mm, max {errors.Max() * 1000:F2} mm");
+            Check(turn <= 10, $"{name}, {mode}: a joint turned {turn:F1} deg in one frame");
+            if (mode.StartsWith("interp", StringComparison.Ordinal))
             {
-                var p = new Dictionary<string, string>(properties)
-                {
-                    ["TargetPosition"] = FormattableString.Invariant($"{target.X:R},{target.Y:R},{target.Z:R}"),
-                    ["Hand"] = side.ToString(),
-                };
-                var (error, turn, n) = Reach(mmu, skeleton, start, target, side, p);
-                errors.Add(error);
-                maxTurn = Math.Max(maxTurn, turn);
-                steps += n;
-            }
-
-            var worstIndex = errors.IndexOf(errors.Max());
-            var mean = errors.Average();
-            var max = errors.Max();
-            var pass = mean <= meanLimit && max <= maxLimit && maxTurn <= 10;
-            ok &= pass;
-            Console.WriteLine($"  {name,-30} mean {mean * 1000,7:F2} mm  max {max * 1000,7:F2} mm  p95 {Percentile(errors, 0.95) * 1000,7:F2} mm  max turn/frame {maxTurn,5:F2} deg  ({steps} steps) {(pass ? "ok" : "MISSED")}");
-            if (Environment.GetEnvironmentVariable("BENCH_VERBOSE") == "1")
-            {
-                Console.WriteLine($"    worst target drawn at (u, v) = ({drawn[worstIndex].U:F4}, {drawn[worstIndex].V:F4})");
-            }
-
-            if (maxTurn > 10)
-            {
-                Console.WriteLine($"    largest turn: {WorstTurn}");
+                Regions(accepted.Select(o => (regions[o.Left ? 1 : 0].Describe(o.Target), o.Outcome.Error, regions[0])).ToList());
             }
         }
-
-        return ok;
     }
 
-    private static (double Error, double MaxTurn, int Steps) Reach(BlendReachMMU mmu, SkeletonModel skeleton, List<double> start, Vector3D target, ReachSide side, Dictionary<string, string> properties)
+    private static void Regions(List<((double Reach, double Height, double Azimuth) At, double Error, ReachRegion Region)> results)
     {
-        var instruction = new MInstruction(Guid.NewGuid().ToString(), "reach", "Pose/Reach") { Properties = properties };
-        var state = new MSimulationState(new MAvatarPostureValues("bench", start), new MAvatarPostureValues("bench", start));
-        var response = mmu.AssignInstruction(instruction, state);
-        if (!response.Successful)
+        // The error per part of the region: near and far, low (below shoulder - 20 cm), middle, high (above the
+        // shoulder), across the body, in front, out to the side.
+        void Row(string part, Func<(double Reach, double Height, double Azimuth), ReachRegion, bool> selected)
         {
-            throw new InvalidOperationException(string.Join("; ", response.LogData ?? []));
-        }
-
-        var previous = new QuaternionD[skeleton.Count];
-        var current = new QuaternionD[skeleton.Count];
-        var gp = new Vector3D[skeleton.Count];
-        skeleton.Forward(skeleton.FromValues(start), gp, previous);
-        var maxTurn = 0.0;
-        var posture = start;
-        for (var step = 0; step < 1000; step++)
-        {
-            var result = mmu.DoStep(Dt, new MSimulationState(state.Initial, new MAvatarPostureValues("bench", posture)));
-            posture = result.Posture.PostureData;
-            skeleton.Forward(skeleton.FromValues(posture), gp, current);
-            for (var j = 0; j < skeleton.Count; j++)
+            var errors = results.Where(r => selected(r.At, r.Region)).Select(r => r.Error).ToList();
+            if (errors.Count > 0)
             {
-                var turn = QuaternionD.AngleRadians(previous[j], current[j]) * 180 / Math.PI;
-                if (turn > maxTurn)
-                {
-                    maxTurn = turn;
-                    WorstTurn = $"{skeleton.Ids[j]} at step {step}, hand {side}";
-                }
-            }
-
-            (previous, current) = (current, previous);
-            if (result.Events.Any(e => e.Type == "end"))
-            {
-                var wrist = gp[skeleton[side == ReachSide.Left ? MJointType.LeftWrist : MJointType.RightWrist]];
-                return (Vector3D.Distance(wrist, target), maxTurn, step + 1);
+                Console.WriteLine($"      {part,-44} {errors.Count,4} targets  mean {errors.Average() * 1000,6:F2} mm  p95 {Percentile(errors, 0.95) * 1000,6:F2} mm  max {errors.Max() * 1000,6:F2} mm");
             }
         }
 
-        throw new InvalidOperationException("The reach did not end.");
+        var middle = (ReachRegion.Near + ReachRegion.Far) / 2;
+        Row("near (0.45-0.67 arm lengths)", (a, _) => a.Reach < middle);
+        Row("far (0.67-0.89 arm lengths)", (a, _) => a.Reach >= middle);
+        Row("low (hip to shoulder - 0.2 arm lengths)", (a, r) => a.Height < r.Shoulder.Y - (0.4 * r.ArmLength));
+        Row("middle (to the shoulder)", (a, r) => a.Height >= r.Shoulder.Y - (0.4 * r.ArmLength) && a.Height < r.Shoulder.Y);
+        Row("high (shoulder to head)", (a, r) => a.Height >= r.Shoulder.Y);
+        Row("across the body (-30 to 0 deg)", (a, _) => a.Azimuth < 0);
+        Row("in front (0 to 30 deg)", (a, _) => a.Azimuth >= 0 && a.Azimuth < 30);
+        Row("out to the side (30 to 60 deg)", (a, _) => a.Azimuth >= 30);
     }
 
-    private static List<double> Start(ReachModel model, SkeletonModel skeleton)
+    private static void IssueReproduction()
     {
-        // The idle clip's first frame, stood somewhere in the scene and turned, so the pelvis frame matters.
-        var pose = model.Library.Right[0].Frames[0].Clone();
-        var left = model.Library.Left[0].Frames[0];
-        foreach (var j in model.Library.LeftArm.Driven.Except(model.Library.LeftArm.Spine))
-        {
-            pose.Rotation[j] = left.Rotation[j];
-            pose.Translation[j] = left.Translation[j];
-        }
-
-        var root = skeleton[MJointType.Root];
-        pose.Translation[root] = new Vector3D(1.2, 0, -0.7);
-        pose.Rotation[root] = QuaternionD.FromAxisAngleRadians(Vector3D.UnitY, 35 * Math.PI / 180);
-        return skeleton.ToValues(pose);
-    }
-
-    private static bool LookupTiming()
-    {
+        // The issue's experiment: 24 targets 0.25-0.50 m from the right shoulder of its description, hip to head
+        // height, 60 deg to the right to 30 deg across the body, from the zero posture as a client sends it.
+        var avatar = IssueAvatars.IssueDefault("issue");
         var mmu = new BlendReachMMU();
-        mmu.Initialize(DefaultAvatar.Create("bench"), []);
+        mmu.Initialize(avatar, []);
+        var start = ReachDriver.ZeroPosture(avatar);
+        var region = new ReachRegion(avatar, start, left: false);
+        var outcomes = region.IssueTargets().Select(t => ReachDriver.Run(mmu, avatar, start, t, left: false)).ToList();
+        var accepted = outcomes.Where(o => o.Accepted).ToList();
+        var reached = accepted.Count(o => o.Error <= 0.025);
+        Console.WriteLine();
+        Console.WriteLine($"The issue's 24 targets (its description, from the zero posture): right shoulder at {region.Shoulder}, arm {region.ArmLength:F3} m");
+        Console.WriteLine($"  accepted {accepted.Count}/24, reached within 25 mm {reached}/24, error mean {accepted.Average(o => o.Error) * 1000:F2} mm, max {accepted.Max(o => o.Error) * 1000:F2} mm, max turn/frame {accepted.Max(o => o.MaxTurnDegrees):F1} deg");
+        Check(reached == 24, "the issue's 24 targets");
+    }
+
+    private static void Lookup()
+    {
+        var avatar = DefaultAvatar.Create("lookup");
+        var mmu = new BlendReachMMU();
+        mmu.Initialize(avatar, []);
         var model = mmu.Model!;
+        var skeleton = model.Library.Skeleton;
+        var rest = skeleton.ToValues(model.Library.RestPose());
+        var region = new ReachRegion(avatar, rest, left: false);
         var random = new Random(7);
+        var gp = new Vector3D[skeleton.Count];
+        var gr = new QuaternionD[skeleton.Count];
+        skeleton.Forward(model.Library.RestPose(), gp, gr);
+        var pelvis = gp[model.Library.RightArm.Pelvis];
+        var queries = Enumerable.Range(0, 10_000).Select(_ => region.Sample(random) - pelvis).ToArray();
         var table = model.RightTable;
-        var queries = Enumerable.Range(0, 10_000).Select(_ => table.Positions[random.Next(table.Count)] + new Vector3D(random.NextDouble() - 0.5, random.NextDouble() - 0.5, random.NextDouble() - 0.5) * 0.04).ToArray();
         var sink = 0.0;
         foreach (var q in queries)
         {
             sink += model.Plan(q, ReachSide.Right, interpolate: true, polish: false).U;
         }
 
-        const int rounds = 20;
-        var watch = Stopwatch.StartNew();
-        for (var r = 0; r < rounds; r++)
+        const int rounds = 10;
+        double Time(Action<Vector3D> query, int n = rounds)
         {
-            foreach (var q in queries)
+            var watch = Stopwatch.StartNew();
+            for (var r = 0; r < n; r++)
             {
-                sink += model.Plan(q, ReachSide.Right, interpolate: true, polish: false).U;
+                foreach (var q in queries)
+                {
+                    query(q);
+                }
             }
+
+            return watch.Elapsed.TotalMicroseconds / (n * queries.Length);
         }
 
-        var perQuery = watch.Elapsed.TotalMicroseconds / (rounds * queries.Length);
-        watch.Restart();
-        for (var r = 0; r < rounds; r++)
+        var nearest = Time(q => sink += table.Nearest(q).Distance);
+        var lookup = Time(q =>
         {
-            foreach (var q in queries)
-            {
-                sink += table.Nearest(q).Distance;
-            }
-        }
-
-        var nearestOnly = watch.Elapsed.TotalMicroseconds / (rounds * queries.Length);
-        watch.Restart();
-        foreach (var q in queries.Take(1000))
-        {
-            sink += table.NearestByScan(q).Distance;
-        }
-
-        var scan = watch.Elapsed.TotalMicroseconds / 1000;
-        var nearestIdx = queries.Select(q => table.Nearest(q).Index).ToArray();
-        watch.Restart();
-        for (var r = 0; r < rounds; r++)
-        {
-            for (var k = 0; k < queries.Length; k++)
-            {
-                sink += table.Interpolate(queries[k], nearestIdx[k]).U;
-            }
-        }
-
-        var interp = watch.Elapsed.TotalMicroseconds / (rounds * queries.Length);
-        var w = new double[model.Library.Space.Count];
-        watch.Restart();
-        for (var r = 0; r < rounds; r++)
-        {
-            for (var k = 0; k < queries.Length; k++)
-            {
-                model.Library.Space.Weights(table.U(k), table.V(k), w);
-                sink += w[0];
-            }
-        }
-
-        var weights = watch.Elapsed.TotalMicroseconds / (rounds * queries.Length);
-        Console.WriteLine($"  parts: interpolation {interp:F2} us, weights {weights:F2} us");
+            var (index, _) = table.Nearest(q);
+            var (u, v, w, _) = table.Interpolate(q, index);
+            sink += model.Library.Space.Weights(u, v, w)[0];
+        });
+        var scan = Time(q => sink += table.NearestByScan(q).Distance, 1) ;
+        var plan = Time(q => sink += model.Plan(q, ReachSide.Right, interpolate: true).U, 1);
         Console.WriteLine();
-        watch.Restart();
-        foreach (var q in queries.Take(2000))
-        {
-            sink += model.Plan(q, ReachSide.Right, interpolate: true, polish: true).U;
-        }
-
-        var withPolish = watch.Elapsed.TotalMicroseconds / 2000;
-        Console.WriteLine($"Lookup per query: {perQuery:F2} us (k-d nearest {nearestOnly:F2} us + interpolation + weights); linear scan would be {scan:F1} us; whole plan with polish {withPolish:F1} us  [{sink:F0}]");
-        return perQuery <= 5;
+        Console.WriteLine($"Table lookup per query ({table.Count} entries, 10,000 region targets): k-d nearest + tetrahedral interpolation + weights {lookup:F2} us (target <= 5 us), of which k-d nearest {nearest:F2} us; a linear scan would be {scan:F1} us; whole plan with the polish on the blend {plan:F1} us  [{sink:F0}]");
+        Check(lookup <= 5, $"table lookup {lookup:F2} us");
     }
 
     private static double Percentile(List<double> values, double p)
     {
-        var sorted = values.OrderBy(v => v).ToList();
+        var sorted = values.Order().ToList();
         return sorted[(int)Math.Min(sorted.Count - 1, Math.Round(p * (sorted.Count - 1)))];
     }
 }

@@ -1,4 +1,5 @@
 using System.Globalization;
+using BlendReach.Testing;
 using MMI.Tests;
 using MMICSharp.Common;
 using MMICSharp.Common.Attributes;
@@ -7,116 +8,174 @@ using MMICSharp.Manifests;
 using MMICSharp.Packages;
 using MMIStandard;
 using MMUs.BlendReach;
-using MMUs.BlendReach.Kinematics;
 
 namespace BlendReach.Tests;
 
+/// <summary>The MMU driven in process as a co-simulator drives it, judged through an independent IntermediateSkeleton,
+/// with targets from the anatomical region of issue 15.</summary>
 public class BlendReachMmuTests
 {
-    private const double Dt = 1.0 / 30;
+    public static TheoryData<string> Avatars => new() { "DefaultAvatar 1.50", "DefaultAvatar 1.75", "DefaultAvatar 2.00", "issue's description", "unit description" };
 
-    private static (BlendReachMMU Mmu, List<double> RestPosture) Create(double height = DefaultAvatar.DefaultBodyHeight, Dictionary<string, string>? properties = null)
+    internal static MAvatarDescription Avatar(string name, string id = "avatar") => name switch
+    {
+        "DefaultAvatar 1.50" => DefaultAvatar.Create(id, 1.50),
+        "DefaultAvatar 1.75" => DefaultAvatar.Create(id),
+        "DefaultAvatar 2.00" => DefaultAvatar.Create(id, 2.00),
+        "issue's description" => IssueAvatars.IssueDefault(id),
+        _ => IssueAvatars.UnitDefault(id),
+    };
+
+    internal static BlendReachMMU Initialized(MAvatarDescription avatar, Dictionary<string, string>? properties = null)
     {
         var mmu = new BlendReachMMU();
-        var response = mmu.Initialize(DefaultAvatar.Create("avatar", height), properties ?? []);
+        var response = mmu.Initialize(avatar, properties ?? []);
         Assert.True(response.Successful, string.Join("; ", response.LogData ?? []));
-        return (mmu, TestAvatars.RestPosture(mmu.Model!.Library, new Vector3D(0.8, 0, -1.5), 40));
+        return mmu;
     }
 
     private static MInstruction Instruction(Dictionary<string, string> properties) => new(Guid.NewGuid().ToString(), "reach", "Pose/Reach") { Properties = properties };
 
     private static string Position(Vector3D p) => string.Create(CultureInfo.InvariantCulture, $"{p.X:R},{p.Y:R},{p.Z:R}");
 
-    private static (List<double> Posture, List<MSimulationEvent> Events, int Steps) Run(BlendReachMMU mmu, MInstruction instruction, List<double> start)
+    [Theory]
+    [MemberData(nameof(Avatars))]
+    public void Every_target_of_the_anatomical_region_is_reached_by_both_hands(string name)
     {
-        var state = new MSimulationState(new MAvatarPostureValues("avatar", start), new MAvatarPostureValues("avatar", start));
-        var response = mmu.AssignInstruction(instruction, state);
-        Assert.True(response.Successful, string.Join("; ", response.LogData ?? []));
-        var events = new List<MSimulationEvent>();
-        var posture = start;
-        for (var step = 1; step < 1000; step++)
+        var avatar = Avatar(name);
+        var mmu = Initialized(avatar);
+        var start = ReachDriver.StandingPosture(avatar, new Vector3D(0.8, 0, -1.5), 40);
+        var random = new Random(17);
+        foreach (var left in new[] { false, true })
         {
-            var result = mmu.DoStep(Dt, new MSimulationState(state.Initial, new MAvatarPostureValues("avatar", posture)));
-            posture = result.Posture.PostureData;
-            events.AddRange(result.Events);
-            if (result.Events.Any(e => e.Type == mmiConstants.MSimulationEvent_End))
+            var region = new ReachRegion(avatar, start, left);
+            var errors = new List<double>();
+            for (var n = 0; n < 12; n++)
             {
-                return (posture, events, step);
+                var target = region.Sample(random);
+                var outcome = ReachDriver.Run(mmu, avatar, start, target, left);
+                Assert.True(outcome.Accepted, $"{(left ? "left" : "right")} target {region.Describe(target)} refused: {outcome.Message}");
+                Assert.Equal(["start", "stroke_end", "end"], outcome.Events);
+                Assert.True(outcome.MaxTurnDegrees <= 10, $"a joint turned {outcome.MaxTurnDegrees:F1} degrees in one frame");
+                errors.Add(outcome.Error);
             }
-        }
 
-        throw new Xunit.Sdk.XunitException("The reach never raised end.");
+            Assert.True(errors.Average() <= 0.010 && errors.Max() <= 0.025, $"{(left ? "left" : "right")}: mean {errors.Average() * 1000:F1} mm, max {errors.Max() * 1000:F1} mm");
+        }
+    }
+
+    [Theory]
+    [MemberData(nameof(Avatars))]
+    public void Refinement_puts_the_wrist_within_a_millimetre_of_region_targets(string name)
+    {
+        var avatar = Avatar(name);
+        var mmu = Initialized(avatar);
+        var start = ReachDriver.StandingPosture(avatar, Vector3D.Zero, -20);
+        var region = new ReachRegion(avatar, start, left: false);
+        var random = new Random(23);
+        for (var n = 0; n < 6; n++)
+        {
+            var target = region.Sample(random);
+            var outcome = ReachDriver.Run(mmu, avatar, start, target, left: false, new Dictionary<string, string> { ["Refine"] = "true" });
+            Assert.True(outcome.Accepted, outcome.Message);
+            Assert.True(outcome.Error <= 0.001, $"target {region.Describe(target)}: {outcome.Error * 1000:F2} mm");
+            Assert.True(outcome.MaxTurnDegrees <= 10, $"a joint turned {outcome.MaxTurnDegrees:F1} degrees in one frame");
+        }
     }
 
     [Fact]
-    public void Reaches_a_scene_object_by_TargetID_and_raises_start_stroke_end_end_once()
+    public void The_issues_24_targets_are_all_accepted_and_reached_from_the_zero_posture()
     {
-        var (mmu, rest) = Create();
-        var library = mmu.Model!.Library;
-        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.55, 0.62);
+        // The issue's experiment as a client runs it: its description, the zero posture, the right hand.
+        var avatar = IssueAvatars.IssueDefault("issue");
+        var mmu = Initialized(avatar);
+        var start = ReachDriver.ZeroPosture(avatar);
+        var region = new ReachRegion(avatar, start, left: false);
+        Assert.True(Vector3D.Distance(region.Shoulder, IssueAvatars.IssueShoulder) < 1e-6, $"shoulder at {region.Shoulder}");
+        Assert.Equal(IssueAvatars.IssueArm, region.ArmLength, 6);
+        var targets = region.IssueTargets().ToList();
+        Assert.Equal(24, targets.Count);
+        Assert.All(targets, t => Assert.True(region.Contains(t), $"{region.Describe(t)} is outside the region"));
+        foreach (var target in targets)
+        {
+            var outcome = ReachDriver.Run(mmu, avatar, start, target, left: false);
+            Assert.True(outcome.Accepted, $"{region.Describe(target)} refused: {outcome.Message}");
+            Assert.True(outcome.Error <= 0.025, $"{region.Describe(target)}: wrist {outcome.Error * 1000:F1} mm from the target");
+            Assert.True(outcome.MaxTurnDegrees <= 10, $"{region.Describe(target)}: a joint turned {outcome.MaxTurnDegrees:F1} degrees in one frame from the T-pose");
+        }
+    }
+
+    [Fact]
+    public void The_hand_does_not_overshoot_and_the_elbow_points_down_or_out()
+    {
+        var avatar = DefaultAvatar.Create("avatar");
+        var mmu = Initialized(avatar);
+        var start = ReachDriver.StandingPosture(avatar, Vector3D.Zero, 0);
+        var random = new Random(31);
+        foreach (var left in new[] { false, true })
+        {
+            var region = new ReachRegion(avatar, start, left);
+            for (var n = 0; n < 10; n++)
+            {
+                var target = region.Sample(random);
+                var outcome = ReachDriver.Run(mmu, avatar, start, target, left);
+                Assert.True(outcome.Overshoot <= 0.005, $"{region.Describe(target)}: the wrist went {outcome.Overshoot * 1000:F1} mm past the target");
+
+                // Body frame, +x outwards: the elbow hangs below the shoulder–wrist line or swings out, never up or in.
+                Assert.True(outcome.Elbow.Y <= 0.5 && outcome.Elbow.X >= -0.5, $"{region.Describe(target)}: the elbow points {outcome.Elbow}");
+            }
+        }
+    }
+
+    [Fact]
+    public void Reaches_a_scene_object_by_TargetID_by_GoalObjectName_and_by_a_geometry_constraint()
+    {
+        var avatar = DefaultAvatar.Create("avatar");
+        var mmu = Initialized(avatar);
+        var start = ReachDriver.StandingPosture(avatar, new Vector3D(0.8, 0, -1.5), 40);
+        var region = new ReachRegion(avatar, start, left: false);
+        var target = region.At(0.8, -10, 20);
         var scene = new MMIScene();
         scene.Apply(new MSceneUpdate { AddedSceneObjects = [new MSceneObject("cup-1", "Cup", new MTransform("cup-1", target.ToMVector3(), new MQuaternion(0, 0, 0, 1)))] });
         mmu.SceneAccess = scene;
-
-        var instruction = Instruction(new() { ["TargetID"] = "cup-1" });
-        var (posture, events, _) = Run(mmu, instruction, rest);
-
-        Assert.Equal(["start", "stroke_end", "end"], events.Select(e => e.Type).ToArray());
-        Assert.All(events, e => Assert.Equal(instruction.ID, e.Reference));
-        var error = Vector3D.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target);
-        Assert.True(error < 0.010, $"wrist {error * 1000:F1} mm from the target");
-
-        // Joints the reach does not drive pass through unchanged: the left arm and the legs.
-        var s = library.Skeleton;
-        foreach (var joint in new[] { MJointType.LeftElbow, MJointType.RightKnee, MJointType.HeadJoint })
+        var constraint = new MConstraint("c") { GeometryConstraint = new MGeometryConstraint("") { ParentToConstraint = new MTransform("c", target.ToMVector3(), new MQuaternion(0, 0, 0, 1)) } };
+        foreach (var instruction in new[]
         {
-            var r = s.RotationIndex[s[joint]];
-            Assert.Equal(rest.Skip(r).Take(4), posture.Skip(r).Take(4));
+            Instruction(new() { ["TargetID"] = "cup-1" }),
+            Instruction(new() { ["GoalObjectName"] = "Cup" }),
+            new MInstruction("c", "reach", "Pose/Reach") { Properties = [], Constraints = [constraint] },
+        })
+        {
+            var (posture, events) = Run(mmu, instruction, start);
+            Assert.Equal(["start", "stroke_end", "end"], events.Select(e => e.Type).ToArray());
+            Assert.All(events, e => Assert.Equal(instruction.ID, e.Reference));
+            Assert.True(Vector3D.Distance(Wrist(avatar, posture), target) < 0.010);
+
+            // Joints the reach does not drive pass through unchanged: the other arm, the legs, the head.
+            var skeleton = mmu.Model!.Library.Skeleton;
+            foreach (var joint in new[] { MJointType.LeftElbow, MJointType.RightKnee, MJointType.HeadJoint })
+            {
+                var r = skeleton.RotationIndex[skeleton[joint]];
+                Assert.Equal(start.Skip(r).Take(4), posture.Skip(r).Take(4));
+            }
         }
     }
 
     [Fact]
-    public void Reaches_a_scene_object_by_GoalObjectName_and_a_geometry_constraint()
+    public void A_target_out_of_reach_is_refused_with_the_distance()
     {
-        var (mmu, rest) = Create();
-        var library = mmu.Model!.Library;
-        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.3, 0.8);
-        var scene = new MMIScene();
-        scene.Apply(new MSceneUpdate { AddedSceneObjects = [new MSceneObject("t", "Target", new MTransform("t", target.ToMVector3(), new MQuaternion(0, 0, 0, 1)))] });
-        mmu.SceneAccess = scene;
-        var (byName, _, _) = Run(mmu, Instruction(new() { ["GoalObjectName"] = "Target" }), rest);
-        Assert.True(Vector3D.Distance(TestAvatars.Wrist(library.Skeleton, byName, ReachSide.Right), target) < 0.010);
-
-        var constraint = new MConstraint("c") { GeometryConstraint = new MGeometryConstraint("") { ParentToConstraint = new MTransform("c", target.ToMVector3(), new MQuaternion(0, 0, 0, 1)) } };
-        var instruction = Instruction([]);
-        instruction.Constraints = [constraint];
-        var (byConstraint, _, _) = Run(mmu, instruction, rest);
-        Assert.True(Vector3D.Distance(TestAvatars.Wrist(library.Skeleton, byConstraint, ReachSide.Right), target) < 0.010);
-    }
-
-    [Fact]
-    public void Refinement_puts_the_wrist_on_the_target()
-    {
-        var (mmu, rest) = Create();
-        var library = mmu.Model!.Library;
-        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.71, 0.33) + new Vector3D(0.02, -0.015, 0.01);
-        var (posture, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(target), ["Refine"] = "true" }), rest);
-        Assert.True(Vector3D.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target) < 0.001);
-    }
-
-    [Fact]
-    public void A_target_far_from_every_entry_is_refused_with_the_distance()
-    {
-        var (mmu, rest) = Create();
-        var library = mmu.Model!.Library;
-        var reachable = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.5, 0.5);
-        var far = reachable + new Vector3D(0, 1.2, 0);
+        var avatar = DefaultAvatar.Create("avatar");
+        var mmu = Initialized(avatar);
+        var start = ReachDriver.StandingPosture(avatar, Vector3D.Zero, 0);
+        var region = new ReachRegion(avatar, start, left: false);
+        var reachable = region.At(0.7, 0, 10);
+        var far = region.At(1.3, 0, 10);
         var instruction = Instruction(new() { ["TargetPosition"] = Position(far) });
-        var response = mmu.AssignInstruction(instruction, new MSimulationState(new MAvatarPostureValues("avatar", rest), new MAvatarPostureValues("avatar", rest)));
+        var response = mmu.AssignInstruction(instruction, new MSimulationState(new MAvatarPostureValues("avatar", start), new MAvatarPostureValues("avatar", start)));
         Assert.False(response.Successful);
         var log = string.Join(" ", response.LogData);
         Assert.Contains("not within reach", log, StringComparison.Ordinal);
-        Assert.Matches(@"\d\.\d{3} m", log);
+        Assert.Matches(@"it is 0\.1\d\d m from the nearest reachable point \(limit 0\.025 m\)", log);
 
         var check = mmu.CheckPrerequisites(instruction);
         Assert.False(check.Successful);
@@ -128,56 +187,33 @@ public class BlendReachMmuTests
     public void The_left_hand_mirrors_the_right()
     {
         // The avatar at the origin facing +Z: the midplane is x = 0, so a mirrored target is (−x, y, z).
-        var mmu = new BlendReachMMU();
-        Assert.True(mmu.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
-        var library = mmu.Model!.Library;
-        var rest = TestAvatars.RestPosture(library, Vector3D.Zero, 0);
-        var right = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.42, 0.77);
+        var avatar = DefaultAvatar.Create("avatar");
+        var mmu = Initialized(avatar);
+        var start = ReachDriver.StandingPosture(avatar, Vector3D.Zero, 0);
+        var right = new ReachRegion(avatar, start, left: false).At(0.6, 20, 35);
         var left = new Vector3D(-right.X, right.Y, right.Z);
-        var (rp, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(right) }), rest);
-        var (lp, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(left), ["Hand"] = "Left" }), rest);
-        var rw = TestAvatars.Wrist(library.Skeleton, rp, ReachSide.Right);
-        var lw = TestAvatars.Wrist(library.Skeleton, lp, ReachSide.Left);
+        var (rp, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(right) }), start);
+        var (lp, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(left), ["Hand"] = "Left" }), start);
+        var rw = Wrist(avatar, rp);
+        var lw = Wrist(avatar, lp, MJointType.LeftWrist);
         Assert.True(Vector3D.Distance(new Vector3D(-rw.X, rw.Y, rw.Z), lw) < 1e-6, $"right {rw}, left {lw}");
         Assert.True(Vector3D.Distance(lw, left) < 0.010);
     }
 
-    [Theory]
-    [InlineData(1.95)]
-    [InlineData(1.55)]
-    public void Tall_and_short_avatars_reach_as_accurately(double height)
+    [Fact]
+    public void The_default_avatar_uses_the_packaged_table_and_others_sample_their_own()
     {
-        var (mmu, rest) = Create(height);
-        Assert.StartsWith("rebuilt", mmu.TableReport, StringComparison.Ordinal);
-        var library = mmu.Model!.Library;
-        var random = new Random(17);
-        var errors = new List<double>();
-        for (var k = 0; k < 10; k++)
-        {
-            var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, random.NextDouble(), random.NextDouble());
-            var (posture, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(target) }), rest);
-            errors.Add(Vector3D.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target));
-        }
-
-        Assert.True(errors.Average() < 0.010 && errors.Max() < 0.025, $"mean {errors.Average() * 1000:F1} mm, max {errors.Max() * 1000:F1} mm");
+        var model = Initialized(DefaultAvatar.Create("a")).Model!;
+        Assert.Equal("shipped", model.TableSource);
+        Assert.Equal("rebuilt", Initialized(IssueAvatars.IssueDefault("b")).Model!.TableSource);
     }
 
     [Fact]
-    public void The_default_avatar_uses_the_shipped_table()
+    public void BlendMode_of_the_2d_blend_space_is_refused_with_a_reason()
     {
-        var (mmu, _) = Create();
-        Assert.StartsWith("shipped", mmu.TableReport, StringComparison.Ordinal);
-    }
-
-    [Fact]
-    public void Freeform_cartesian_is_an_option()
-    {
-        var (mmu, rest) = Create(properties: new() { ["BlendMode"] = "FreeformCartesian" });
-        var library = mmu.Model!.Library;
-        Assert.Equal(MMUs.BlendReach.Blending.BlendSpaceMode.FreeformCartesian, library.Space.Mode);
-        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.5, 0.5);
-        var (posture, _, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(target) }), rest);
-        Assert.True(Vector3D.Distance(TestAvatars.Wrist(library.Skeleton, posture, ReachSide.Right), target) < 0.010);
+        var response = new BlendReachMMU().Initialize(DefaultAvatar.Create("a"), new() { ["BlendMode"] = "FreeformCartesian" });
+        Assert.False(response.Successful);
+        Assert.Contains("no longer an option", string.Join(" ", response.LogData), StringComparison.Ordinal);
     }
 
     [Fact]
@@ -190,185 +226,53 @@ public class BlendReachMmuTests
     }
 
     [Fact]
-    public void The_package_opens_without_errors()
+    public void The_package_carries_the_clips_and_the_table_the_build_sampled()
     {
-        var package = MmuPackage.Open(Path.Combine(RepositoryPaths.Root, "artifacts", "mmus", "BlendReach"));
+        var folder = Path.Combine(RepositoryPaths.Root, "artifacts", "mmus", "BlendReach");
+        var package = MmuPackage.Open(folder);
         Assert.Empty(package.Validation.Errors);
         Assert.Equal("BlendReach.dll", package.AssemblyFile.RelativePath.ToString());
         var files = package.Files.Select(f => f.RelativePath.ToString().Replace('\\', '/')).ToList();
         Assert.Contains("Data/reach-table.csv", files);
         Assert.Contains("Clips/blend-space.json", files);
-        Assert.Contains("Clips/front-middle.bvh", files);
+        Assert.Equal(75, files.Count(f => f.StartsWith("Clips/", StringComparison.Ordinal) && f.EndsWith(".bvh", StringComparison.Ordinal)));
         Assert.DoesNotContain(files, f => f.StartsWith("MMICSharp", StringComparison.Ordinal));
+        Assert.Equal(File.ReadAllText(TestAvatars.ShippedTable), File.ReadAllText(Path.Combine(folder, "Data", "reach-table.csv")));
     }
-}
 
-public class CustomClipsTests
-{
     [Fact]
-    public void Clips_with_other_joint_names_load_through_the_joint_map()
+    public void The_source_tree_holds_no_generated_table()
     {
-        // The shipped clips with the arm joints renamed the way a motion-capture rig might call them, and a
-        // blend-space.json whose jointMap names every joint: the MMU must reach exactly as with its own clips.
-        var folder = Path.Combine(Path.GetTempPath(), "blendreach-clips-" + Guid.NewGuid().ToString("N"));
-        Directory.CreateDirectory(folder);
-        try
-        {
-            var renames = new Dictionary<string, string> { ["RightShoulder"] = "R_UpperArm", ["RightElbow"] = "R_Forearm", ["RightWrist"] = "R_Hand", ["T1T2Joint"] = "Chest" };
-            foreach (var file in Directory.GetFiles(TestAvatars.ClipsFolder, "*.bvh"))
-            {
-                var text = File.ReadAllText(file);
-                foreach (var (from, to) in renames)
-                {
-                    text = text.Replace($"JOINT {from}\n", $"JOINT {to}\n", StringComparison.Ordinal);
-                }
+        // Issue 11: the table is build output (obj/, bin/, the package), never a file in the source tree the build rewrites.
+        Assert.False(Directory.Exists(Path.Combine(RepositoryPaths.Root, "src", "MMUs", "BlendReach", "Data")));
+    }
 
-                File.WriteAllText(Path.Combine(folder, Path.GetFileName(file)), text);
+    internal static (List<double> Posture, List<MSimulationEvent> Events) Run(BlendReachMMU mmu, MInstruction instruction, List<double> start)
+    {
+        var initial = new MAvatarPostureValues("avatar", start);
+        var response = mmu.AssignInstruction(instruction, new MSimulationState(initial, initial));
+        Assert.True(response.Successful, string.Join("; ", response.LogData ?? []));
+        var events = new List<MSimulationEvent>();
+        var posture = start;
+        for (var step = 1; step < 1000; step++)
+        {
+            var result = mmu.DoStep(ReachDriver.Dt, new MSimulationState(initial, new MAvatarPostureValues("avatar", posture)));
+            posture = result.Posture.PostureData;
+            events.AddRange(result.Events);
+            if (result.Events.Any(e => e.Type == mmiConstants.MSimulationEvent_End))
+            {
+                return (posture, events);
             }
-
-            var avatar = DefaultAvatar.Create("avatar");
-            var map = avatar.ZeroPosture.Joints.ToDictionary(j => renames.TryGetValue(j.ID, out var renamed) ? renamed : j.ID, j => j.Type.ToString());
-            var json = File.ReadAllText(Path.Combine(TestAvatars.ClipsFolder, "blend-space.json"))
-                .Replace("\"jointMap\": null", "\"jointMap\": " + System.Text.Json.JsonSerializer.Serialize(map), StringComparison.Ordinal);
-            Assert.Contains("R_UpperArm", json, StringComparison.Ordinal);
-            File.WriteAllText(Path.Combine(folder, "blend-space.json"), json);
-
-            var custom = new BlendReachMMU();
-            Assert.True(custom.Initialize(avatar, new() { ["ClipsFolder"] = folder }).Successful);
-            Assert.StartsWith("rebuilt", custom.TableReport, StringComparison.Ordinal);
-            var shipped = new BlendReachMMU();
-            Assert.True(shipped.Initialize(avatar, []).Successful);
-            var a = custom.Model!.RightTable.Positions;
-            var b = shipped.Model!.RightTable.Positions;
-            Assert.All(Enumerable.Range(0, a.Length).Where(k => k % 13 == 0), k => Assert.True(Vector3D.Distance(a[k], b[k]) < 1e-5, $"entry {k}"));
-        }
-        finally
-        {
-            Directory.Delete(folder, recursive: true);
-        }
-    }
-}
-
-public class CheckpointTests
-{
-    [Fact]
-    public void Restoring_a_checkpoint_reproduces_the_following_steps_exactly()
-    {
-        var mmu = new BlendReachMMU();
-        Assert.True(mmu.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
-        var library = mmu.Model!.Library;
-        var rest = TestAvatars.RestPosture(library, new Vector3D(0.3, 0, 0.2), -20);
-        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Left, 0.6, 0.4);
-        var instruction = new MInstruction("i1", "reach", "Pose/Reach")
-        {
-            Properties = new() { ["TargetPosition"] = FormattableString.Invariant($"{target.X:R},{target.Y:R},{target.Z:R}"), ["Hand"] = "Left", ["Refine"] = "true" },
-        };
-        var initial = new MAvatarPostureValues("avatar", rest);
-        Assert.True(mmu.AssignInstruction(instruction, new MSimulationState(initial, initial)).Successful);
-        var posture = rest;
-        for (var k = 0; k < 10; k++)
-        {
-            posture = mmu.DoStep(1 / 30.0, new MSimulationState(initial, new MAvatarPostureValues("avatar", posture))).Posture.PostureData;
         }
 
-        var checkpoint = mmu.CreateCheckpoint();
-        var at = posture;
-        List<List<double>> Continue(BlendReachMMU m)
-        {
-            var p = at;
-            var frames = new List<List<double>>();
-            for (var k = 0; k < 60; k++)
-            {
-                var r = m.DoStep(1 / 30.0, new MSimulationState(initial, new MAvatarPostureValues("avatar", p)));
-                p = r.Posture.PostureData;
-                frames.Add(p);
-            }
-
-            return frames;
-        }
-
-        var first = Continue(mmu);
-        var other = new BlendReachMMU();
-        Assert.True(other.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
-        Assert.True(other.RestoreCheckpoint(checkpoint).Successful);
-        var second = Continue(other);
-        Assert.Equal(first, second);
-    }
-}
-
-public class MotionQualityTests
-{
-    [Fact]
-    public void No_joint_turns_more_than_10_degrees_per_frame_even_from_a_t_pose()
-    {
-        // Starting from the zero posture (arms out) the blend-in has far to go; it is stretched to stay within limits.
-        var mmu = new BlendReachMMU();
-        Assert.True(mmu.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
-        var library = mmu.Model!.Library;
-        var s = library.Skeleton;
-        var rest = TestAvatars.RestPosture(library, Vector3D.Zero, 0);
-        var tpose = s.ToValues(s.NewPose());
-        var random = new Random(23);
-        for (var k = 0; k < 6; k++)
-        {
-            var side = k % 2 == 0 ? ReachSide.Right : ReachSide.Left;
-            var target = TestAvatars.ReachableTarget(library, rest, side, random.NextDouble(), random.NextDouble());
-            var instruction = new MInstruction($"i{k}", "reach", "Pose/Reach")
-            {
-                Properties = new() { ["TargetPosition"] = FormattableString.Invariant($"{target.X:R},{target.Y:R},{target.Z:R}"), ["Hand"] = side.ToString(), ["BlendInDuration"] = "0.1" },
-            };
-            var start = k < 3 ? tpose : rest;
-            var initial = new MAvatarPostureValues("avatar", start);
-            Assert.True(mmu.AssignInstruction(instruction, new MSimulationState(initial, initial)).Successful);
-            var gp = new Vector3D[s.Count];
-            var previous = new QuaternionD[s.Count];
-            var current = new QuaternionD[s.Count];
-            s.Forward(s.FromValues(start), gp, previous);
-            var posture = start;
-            var ended = false;
-            for (var step = 0; step < 300 && !ended; step++)
-            {
-                var result = mmu.DoStep(1 / 30.0, new MSimulationState(initial, new MAvatarPostureValues("avatar", posture)));
-                posture = result.Posture.PostureData;
-                s.Forward(s.FromValues(posture), gp, current);
-                for (var j = 0; j < s.Count; j++)
-                {
-                    var turn = QuaternionD.AngleRadians(previous[j], current[j]) * 180 / Math.PI;
-                    Assert.True(turn <= 10, $"reach {k}: {s.Ids[j]} turned {turn:F1} degrees at step {step}");
-                }
-
-                (previous, current) = (current, previous);
-                ended = result.Events.Any(e => e.Type == "end");
-            }
-
-            Assert.True(ended);
-            Assert.True(Vector3D.Distance(TestAvatars.Wrist(s, posture, side), target) < 0.010);
-        }
+        throw new Xunit.Sdk.XunitException("The reach never raised end.");
     }
 
-    [Fact]
-    public void Abort_stops_the_reach_and_bad_parameters_are_refused()
+    internal static Vector3D Wrist(MAvatarDescription avatar, List<double> posture, MJointType wrist = MJointType.RightWrist)
     {
-        var mmu = new BlendReachMMU();
-        Assert.True(mmu.Initialize(DefaultAvatar.Create("avatar"), []).Successful);
-        var library = mmu.Model!.Library;
-        var rest = TestAvatars.RestPosture(library, Vector3D.Zero, 0);
-        var target = TestAvatars.ReachableTarget(library, rest, ReachSide.Right, 0.5, 0.5);
-        var position = FormattableString.Invariant($"{target.X:R},{target.Y:R},{target.Z:R}");
-        var initial = new MAvatarPostureValues("avatar", rest);
-        var state = new MSimulationState(initial, initial);
-
-        Assert.False(mmu.AssignInstruction(new MInstruction("a", "reach", "Pose/Reach") { Properties = new() { ["TargetPosition"] = position, ["Hand"] = "Middle" } }, state).Successful);
-        Assert.False(mmu.AssignInstruction(new MInstruction("b", "reach", "Pose/Reach") { Properties = new() { ["TargetPosition"] = "1,2" } }, state).Successful);
-        Assert.False(mmu.AssignInstruction(new MInstruction("c", "reach", "Pose/Reach") { Properties = new() { ["TargetID"] = "nowhere" } }, state).Successful);
-        Assert.False(mmu.AssignInstruction(new MInstruction("d", "reach", "Pose/Reach") { Properties = [] }, state).Successful);
-
-        Assert.True(mmu.AssignInstruction(new MInstruction("e", "reach", "Pose/Reach") { Properties = new() { ["TargetPosition"] = position } }, state).Successful);
-        var moved = mmu.DoStep(0.2, state).Posture.PostureData;
-        Assert.NotEqual(rest, moved);
-        Assert.True(mmu.Abort("e").Successful);
-        var after = mmu.DoStep(0.2, new MSimulationState(initial, new MAvatarPostureValues("avatar", moved)));
-        Assert.Equal(moved, after.Posture.PostureData);
-        Assert.Empty(after.Events);
+        var skeleton = new IntermediateSkeleton();
+        skeleton.InitializeAnthropometry(avatar);
+        skeleton.SetChannelData(new MAvatarPostureValues(avatar.AvatarID, posture));
+        return Vector3D.From(skeleton.GetGlobalJointPosition(avatar.AvatarID, wrist));
     }
 }

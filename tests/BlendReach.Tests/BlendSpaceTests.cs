@@ -4,89 +4,79 @@ namespace BlendReach.Tests;
 
 public class BlendSpaceTests
 {
-    public static TheoryData<BlendSpaceMode> Modes => new() { BlendSpaceMode.FreeformDirectional, BlendSpaceMode.FreeformCartesian };
+    private static BlendSpace Space => TestAvatars.Library.Space;
 
-    private static BlendSpace Space(BlendSpaceMode mode) =>
-        new(TestAvatars.Library.Right.Select(c => (c.BlendX, c.BlendY)).ToList(), mode);
-
-    [Theory]
-    [MemberData(nameof(Modes))]
-    public void Weights_are_non_negative_and_sum_to_one(BlendSpaceMode mode)
+    [Fact]
+    public void The_shipped_clips_form_a_5_by_5_by_3_grid_over_direction_height_and_distance()
     {
-        var space = Space(mode);
-        for (var i = 0; i <= 200; i++)
+        Assert.Equal(75, Space.Count);
+        Assert.Equal([-45.0, 0, 45, 90, 125], Space.Azimuths);
+        Assert.Equal([-90.0, -50, -10, 30, 70], Space.Elevations);
+        Assert.Equal([0.40, 0.68, 0.96], Space.Reaches);
+    }
+
+    [Fact]
+    public void Weights_are_non_negative_sum_to_one_and_mix_at_most_eight_clips()
+    {
+        var random = new Random(1);
+        for (var n = 0; n < 20_000; n++)
         {
-            for (var j = 0; j <= 200; j++)
-            {
-                var w = space.Weights(i / 200.0, j / 200.0);
-                Assert.All(w, x => Assert.True(x >= 0));
-                Assert.Equal(1.0, w.Sum(), 12);
-            }
+            var w = Space.Weights(random.NextDouble(), random.NextDouble(), random.NextDouble());
+            Assert.All(w, x => Assert.True(x >= 0));
+            Assert.Equal(1.0, w.Sum(), 12);
+            Assert.True(w.Count(x => x > 0) <= 8);
         }
     }
 
-    [Theory]
-    [MemberData(nameof(Modes))]
-    public void Each_clip_has_weight_one_at_its_own_position(BlendSpaceMode mode)
+    [Fact]
+    public void Each_clip_has_weight_one_at_its_own_node()
     {
-        var space = Space(mode);
-        for (var c = 0; c < space.Count; c++)
+        for (var c = 0; c < Space.Count; c++)
         {
-            var (x, y) = space.Position(c);
-            var w = space.Weights(x, y);
-            Assert.Equal(1.0, w[c], 12);
+            var (u, v, w) = Space.Parameters(c);
+            Assert.Equal(1.0, Space.Weights(u, v, w)[c], 12);
         }
     }
 
-    [Theory]
-    [MemberData(nameof(Modes))]
-    public void Weights_are_continuous(BlendSpaceMode mode)
+    [Fact]
+    public void Weights_are_continuous_also_across_cells_and_beyond_the_cube()
     {
-        // A small step never changes a weight much: no jumps anywhere in (and a little beyond) the unit square,
-        // including next to the origin where the directions of the polar variant are undefined.
-        var space = Space(mode);
-        const double step = 1e-5;
+        const double step = 1e-6;
         var random = new Random(5);
         var worst = 0.0;
-        for (var k = 0; k < 20_000; k++)
+        for (var n = 0; n < 20_000; n++)
         {
-            var x = (random.NextDouble() * 1.1) - 0.05;
-            var y = (random.NextDouble() * 1.1) - 0.05;
-            if (k < 200)
-            {
-                x = random.NextDouble() * 1e-3;
-                y = random.NextDouble() * 1e-3;
-            }
-
-            var a = space.Weights(x, y);
-            var angle = random.NextDouble() * 2 * Math.PI;
-            var b = space.Weights(x + (step * Math.Cos(angle)), y + (step * Math.Sin(angle)));
+            // Half of the points on a cell face or the cube's border, where the cell changes.
+            var u = n % 2 == 0 ? Math.Round(random.NextDouble() * 4) / 4 : (random.NextDouble() * 1.1) - 0.05;
+            var v = random.NextDouble();
+            var w = n % 3 == 0 ? 0.5 : random.NextDouble();
+            var a = Space.Weights(u, v, w);
+            var b = Space.Weights(u + step, v - step, w + step);
             worst = Math.Max(worst, a.Zip(b, (p, q) => Math.Abs(p - q)).Max());
         }
 
-        Assert.True(worst < 2e-3, $"largest weight change over a step of {step}: {worst}");
+        Assert.True(worst < 1e-4, $"largest weight change over a step of {step}: {worst}");
     }
 
     [Fact]
-    public void Directional_blend_interpolates_heights_along_a_ray()
+    public void Half_way_between_two_nodes_their_clips_share_the_weight()
     {
-        // Half-way between the front-middle and front-up clips those two share the weight equally and carry almost all
-        // of it (gradient bands are not strictly local: the outer neighbour ray keeps a few per cent).
-        var space = Space(BlendSpaceMode.FreeformDirectional);
-        var names = TestAvatars.Library.Right.Select(c => c.Name).ToList();
-        var mid = names.IndexOf("front-middle");
-        var up = names.IndexOf("front-up");
-        var (x1, y1) = space.Position(mid);
-        var (x2, y2) = space.Position(up);
-        var w = space.Weights((x1 + x2) / 2, (y1 + y2) / 2);
-        Assert.Equal(w[mid], w[up], 9);
-        Assert.True(w[mid] + w[up] > 0.95, $"{w[mid] + w[up]}");
+        var a = Space.ClipAt(1, 2, 0);
+        var b = Space.ClipAt(2, 2, 0);
+        var w = Space.Weights(1.5 / 4, 2 / 4.0, 0);
+        Assert.Equal(0.5, w[a], 12);
+        Assert.Equal(0.5, w[b], 12);
     }
 
     [Fact]
-    public void Directional_space_needs_a_clip_at_the_origin()
+    public void Clips_that_do_not_form_a_grid_are_refused_with_a_reason()
     {
-        Assert.Throws<ArgumentException>(() => new BlendSpace([(1, 0), (0, 1)], BlendSpaceMode.FreeformDirectional));
-        _ = new BlendSpace([(1, 0), (0, 1)], BlendSpaceMode.FreeformCartesian);
+        var full = (from a in new[] { 0.0, 1 } from e in new[] { 0.0, 1 } from r in new[] { 0.0, 1 } select (a, e, r)).ToList();
+        _ = new BlendSpace(full);
+        var missing = Assert.Throws<ArgumentException>(() => new BlendSpace(full.Skip(1).ToList()));
+        Assert.Contains("do not form a grid", missing.Message, StringComparison.Ordinal);
+        var doubled = Assert.Throws<ArgumentException>(() => new BlendSpace([.. full.Skip(1), full[1]]));
+        Assert.Contains("share the grid node", doubled.Message, StringComparison.Ordinal);
+        Assert.Throws<ArgumentException>(() => new BlendSpace(full.Select(p => (p.a, 0.0, p.r)).ToList()));
     }
 }

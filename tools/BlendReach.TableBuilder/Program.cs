@@ -15,16 +15,25 @@ internal static class Program
             return 2;
         }
 
+        // Its own context, so the assembly is loaded from the given path even though a BlendReach.dll may sit next to
+        // this runner; everything it references (MMICSharp, CsvHelper, ...) falls through to the default context.
         var assemblyPath = Path.GetFullPath(args[0]);
-        var resolver = new AssemblyDependencyResolver(assemblyPath);
         var context = new AssemblyLoadContext("BlendReach");
-        context.Resolving += (ctx, name) => resolver.ResolveAssemblyToPath(name) is { } path ? ctx.LoadFromAssemblyPath(path) : null;
         var assembly = context.LoadFromAssemblyPath(assemblyPath);
         var builder = assembly.GetType("MMUs.BlendReach.ReachTableBuilder", throwOnError: true)!;
         var build = builder.GetMethod("BuildFromClips", BindingFlags.Public | BindingFlags.Static, [typeof(string), typeof(string)])
             ?? throw new MissingMethodException("MMUs.BlendReach.ReachTableBuilder", "BuildFromClips");
         var watch = Stopwatch.StartNew();
-        build.Invoke(null, [args[1], args[2]]);
+        try
+        {
+            build.Invoke(null, [args[1], args[2]]);
+        }
+        catch (TargetInvocationException e) when (e.InnerException is not null)
+        {
+            Console.Error.WriteLine($"BlendReach.TableBuilder: error: could not sample the reach table from {args[1]}: {e.InnerException.Message}");
+            return 1;
+        }
+
         Console.WriteLine($"BlendReach lookup table -> {args[2]} ({watch.Elapsed.TotalSeconds:F2} s)");
         return 0;
     }

@@ -10,13 +10,13 @@ using MMUs.BlendReach.Synthesis;
 namespace MMUs.BlendReach;
 
 /// <summary>
-/// The paper's reach MMU (§4.2) without a game engine: it blends reach clips in a 2D freeform directional blend space,
-/// chooses the blend parameters from a lookup table of wrist positions relative to the pelvis, and plays the blend from
-/// the incoming posture to the target and holds it there.
+/// The paper's reach MMU (§4.2) without a game engine: it blends reach clips in a 3D blend space over direction ×
+/// height × distance, chooses the blend parameters from a lookup table of wrist positions relative to the pelvis that
+/// fills the reachable volume, and plays the blend from the incoming posture to the target and holds it there.
 /// </summary>
 [MMUDescription("MMI.NET contributors", "1.0", "BlendReach", "Pose/Reach", "",
     "Reaches a point with one hand by blending reach clips (paper section 4.2).",
-    "Blends thirteen reach clips (idle; front, side, across and behind at three heights) for one arm in a 2D freeform directional blend space, mirrored for the other arm. The blend parameters for a target come from a lookup table of 101 x 101 samples of wrist positions relative to the pelvis, interpolated between the nearest entries; an optional final IK refinement puts the wrist exactly on the target. Targets farther than 0.1 m from every table entry are refused.",
+    "Blends 75 reach clips of one arm (5 directions from across the body to behind x 5 heights from straight down to above the head x 3 distances from elbow bent to arm extended) with trilinear weights over the grid, mirrored for the other arm. The blend parameters for a target come from a lookup table of 33 x 33 x 17 samples of wrist positions relative to the pelvis that fills the reachable volume, interpolated in its tetrahedra and polished on the blend; an optional final IK refinement puts the wrist exactly on the target. Targets farther than 25 mm from every point the blend reaches are refused.",
     VendorDomain = "mmi.net")]
 public sealed class BlendReachMMU : MMUBase
 {
@@ -35,10 +35,15 @@ public sealed class BlendReachMMU : MMUBase
     /// <summary>Default time the hand stays at the target before <c>end</c>, seconds.</summary>
     public const double DefaultHoldDuration = 0.5;
 
+    /// <summary>The fastest a reach turns any joint, degrees per frame at 30 Hz (270°/s): reaches that would be faster,
+    /// because of where they start, are lengthened.</summary>
+    public const double MaxTurnPerFrame = 9;
+
     private static readonly Vector3D NoError = Vector3D.Zero;
 
     private ReachModel? _model;
     private SkeletonModel? _skeleton;
+    private string _tableReport = "not initialised";
     private Active? _active;
     private List<double>? _lastPosture;
 
@@ -52,16 +57,19 @@ public sealed class BlendReachMMU : MMUBase
     /// <summary>The clips and tables of the current avatar (tests and benchmark).</summary>
     internal ReachModel? Model => _model;
 
-    /// <summary>How the table was obtained at the last <see cref="Initialize"/> ("shipped" or "rebuilt") and how long it took.</summary>
-    public string TableReport => _model is null ? "not initialised" : $"{_model.TableSource} in {_model.TableTime.TotalMilliseconds:F1} ms";
+    /// <summary>How the reach model was obtained at the last <see cref="Initialize"/>: "shipped" (the packaged table fitted)
+    /// or "rebuilt" (sampled for this avatar's proportions), the time that took, and whether this instance shares it with
+    /// an avatar of the same proportions set up before ("shared", no time spent).</summary>
+    public string TableReport => _tableReport;
 
-    /// <summary>Loads the clips onto the avatar and prepares the lookup tables of both arms.</summary>
-    /// <param name="avatarDescription">The avatar; its segment lengths decide whether the shipped table fits.</param>
-    /// <param name="properties">Optional <c>ClipsFolder</c> (a folder with blend-space.json and BVH clips, default the
-    /// package's Clips folder) and <c>BlendMode</c> (FreeformDirectional, the default, or FreeformCartesian).</param>
+    /// <summary>Loads the clips onto the avatar and prepares the lookup tables of both arms, or takes them from an
+    /// avatar of the same proportions set up before in this process.</summary>
+    /// <param name="avatarDescription">The avatar; the segments from the root to the wrists decide whether the shipped
+    /// table fits and which avatars share a model.</param>
+    /// <param name="properties">Optional <c>ClipsFolder</c>: a folder with blend-space.json and BVH clips, default the
+    /// package's Clips folder.</param>
     /// <returns>Success, or failure with the reason in LogData.</returns>
     [MParameter("ClipsFolder", "string", "Initialize: folder with blend-space.json and the BVH clips; default the package's Clips folder.", false)]
-    [MParameter("BlendMode", "string", "Initialize: FreeformDirectional (default) or FreeformCartesian.", false)]
     public override MBoolResponse Initialize(MAvatarDescription avatarDescription, Dictionary<string, string> properties)
     {
         var response = base.Initialize(avatarDescription, properties);
@@ -73,36 +81,38 @@ public sealed class BlendReachMMU : MMUBase
         properties ??= [];
         var home = Path.GetDirectoryName(typeof(BlendReachMMU).Assembly.Location) ?? AppContext.BaseDirectory;
         var clips = properties.TryGetValue("ClipsFolder", out var folder) && !string.IsNullOrWhiteSpace(folder) ? folder : Path.Combine(home, "Clips");
-        BlendSpaceMode? mode = null;
-        if (properties.TryGetValue("BlendMode", out var modeText) && !string.IsNullOrWhiteSpace(modeText))
+        if (properties.TryGetValue("BlendMode", out var modeText))
         {
-            if (!Enum.TryParse<BlendSpaceMode>(modeText, ignoreCase: true, out var parsed))
-            {
-                return Failure($"BlendMode '{modeText}' is neither FreeformDirectional nor FreeformCartesian.");
-            }
-
-            mode = parsed;
+            return Failure($"BlendMode '{modeText}' is no longer an option: BlendReach blends over direction x height x distance in one 3D blend space (see its README).");
         }
 
         try
         {
             var shipped = properties.ContainsKey("ClipsFolder") ? null : Path.Combine(home, "Data", ReachTableBuilder.DefaultFileName);
-            _model = ReachModel.Create(clips, shipped, avatarDescription, mode);
-            _skeleton = _model.Library.Skeleton;
+            var (model, cached) = ReachModelCache.Shared.Get(clips, shipped, avatarDescription);
+            _model = model;
+            _tableReport = cached
+                ? $"{model.TableSource}, shared with an avatar of the same proportions set up before"
+                : string.Create(CultureInfo.InvariantCulture, $"{model.TableSource} in {model.TableTime.TotalMilliseconds:F1} ms");
+
+            // The model's skeleton stands for this avatar: the cache key guarantees the same joint layout and the same
+            // joints from the root to the wrists, which is all the reach reads or writes.
+            _skeleton = model.Library.Skeleton;
         }
-        catch (Exception e) when (e is IOException or ArgumentException or InvalidDataException or FormatException or UnauthorizedAccessException or System.Text.Json.JsonException)
+        catch (Exception e) when (e is IOException or ArgumentException or InvalidDataException or FormatException or UnauthorizedAccessException or System.Text.Json.JsonException or CsvHelper.CsvHelperException)
         {
             return Failure($"BlendReach could not load its clips from {clips}: {e.Message}");
         }
 
         _active = null;
-        return new MBoolResponse(true) { LogData = [$"Reach table {TableReport}."] };
+        return new MBoolResponse(true) { LogData = [$"Reach model {TableReport}."] };
     }
 
     /// <summary>Starts a reach: resolves the target, converts it to the pelvis frame and looks up the blend.</summary>
     /// <param name="instruction">The reach instruction.</param>
     /// <param name="simulationState">The posture the reach starts from.</param>
-    /// <returns>Success, or failure when the target is missing or out of reach (distance in LogData).</returns>
+    /// <returns>Success, or failure when the target is missing or more than 25 mm from every point the blend reaches
+    /// (distance in LogData).</returns>
     [MParameter("TargetID", "ID", "ID of the scene object to reach (its transform position, looked up through SceneAccess).", false)]
     [MParameter("GoalObjectName", "string", "Name of the scene object to reach (the paper's parameter); used when TargetID is absent.", false)]
     [MParameter("TargetPosition", "Vector3", "Explicit world target \"x,y,z\" in metres; takes precedence over constraints and scene objects.", false)]
@@ -157,12 +167,12 @@ public sealed class BlendReachMMU : MMUBase
         var gap = arm.Driven.Max(j => QuaternionD.AngleRadians(pose.Rotation[j], start.Rotation[j])) * 180 / Math.PI;
         options = options with { BlendInDuration = Math.Max(options.BlendInDuration, 1.875 * gap / ClipBlender.MaxAngularSpeed) };
         var duration = Math.Max(blender.Duration(plan.Weights), options.BlendInDuration);
-        _active = new Active(instruction.ID, plan, options, pose, duration, correction);
+        _active = Paced(new Active(instruction.ID, plan, options, pose, duration, correction));
         return new MBoolResponse(true)
         {
             LogData =
             [
-                string.Create(CultureInfo.InvariantCulture, $"Reach with the {options.Side} hand: blend (u, v) = ({plan.U:F4}, {plan.V:F4}), nearest table entry {plan.NearestDistance:F4} m away, predicted wrist error {(plan.TargetInPelvis - reached).Length:F4} m{(options.Refine ? " before refinement" : string.Empty)}."),
+                string.Create(CultureInfo.InvariantCulture, $"Reach with the {options.Side} hand: blend (u, v, w) = ({plan.U:F4}, {plan.V:F4}, {plan.W:F4}), nearest table entry {plan.NearestDistance:F4} m away, predicted wrist error {(plan.TargetInPelvis - reached).Length:F4} m{(options.Refine ? " before refinement" : string.Empty)}."),
             ],
         };
     }
@@ -192,7 +202,7 @@ public sealed class BlendReachMMU : MMUBase
 
         active.Elapsed += Math.Max(0, time);
         var pose = _skeleton.FromValues(incoming);
-        Compose(active, pose);
+        Compose(active, pose, active.Elapsed);
         var values = new List<double>(incoming);
         _skeleton.WriteValues(pose, values);
         result.Posture = new MAvatarPostureValues(simulationState.Current.AvatarID, values);
@@ -213,8 +223,8 @@ public sealed class BlendReachMMU : MMUBase
         return result;
     }
 
-    /// <summary>Says whether the instruction's target can be resolved and is within 0.1 m of the table, judged from the
-    /// last posture the MMU saw (or the avatar's zero posture before any).</summary>
+    /// <summary>Says whether the instruction's target can be resolved and is within 25 mm of a point the blend reaches,
+    /// judged from the last posture the MMU saw (or the avatar's zero posture before any).</summary>
     /// <param name="instruction">The instruction.</param>
     /// <returns>True, or false with the reason (and the distance) in LogData.</returns>
     public override MBoolResponse CheckPrerequisites(MInstruction instruction)
@@ -238,7 +248,7 @@ public sealed class BlendReachMMU : MMUBase
         var plan = TryPlan(instruction, posture, options, out error);
         return plan is null ? Failure(error) : new MBoolResponse(true)
         {
-            LogData = [string.Create(CultureInfo.InvariantCulture, $"Target within reach: nearest table entry {plan.NearestDistance:F4} m away.")],
+            LogData = [string.Create(CultureInfo.InvariantCulture, $"Target within reach: the blend gets the wrist within {plan.Gap:F4} m of it.")],
         };
     }
 
@@ -266,6 +276,9 @@ public sealed class BlendReachMMU : MMUBase
             Side = a.Plan.Side,
             U = a.Plan.U,
             V = a.Plan.V,
+            W = a.Plan.W,
+            PredictedError = a.Plan.PredictedError,
+            Gap = a.Plan.Gap,
             Weights = a.Plan.Weights,
             NearestDistance = a.Plan.NearestDistance,
             NearestIndex = a.Plan.NearestIndex,
@@ -318,7 +331,12 @@ public sealed class BlendReachMMU : MMUBase
             return new MBoolResponse(true);
         }
 
-        var plan = new ReachPlan(state.Side, state.U, state.V, state.Weights, state.NearestDistance, state.NearestIndex, new Vector3D(state.Target[0], state.Target[1], state.Target[2]));
+        if (state.Weights.Length != _model.Library.Space.Count)
+        {
+            return Failure($"The checkpoint holds {state.Weights.Length} clip weights; this MMU's blend space has {_model.Library.Space.Count} clips.");
+        }
+
+        var plan = new ReachPlan(state.Side, state.U, state.V, state.W, state.Weights, state.NearestDistance, state.NearestIndex, new Vector3D(state.Target[0], state.Target[1], state.Target[2]), state.PredictedError, state.Gap);
         var options = new ReachOptions { Side = state.Side, Interpolate = state.Interpolate, Refine = state.Refine, BlendInDuration = state.BlendInDuration, HoldDuration = state.HoldDuration };
         _active = new Active(state.InstructionId, plan, options, _skeleton.FromValues(state.Start), state.Duration, new Vector3D(state.Correction[0], state.Correction[1], state.Correction[2]))
         {
@@ -330,12 +348,58 @@ public sealed class BlendReachMMU : MMUBase
         return new MBoolResponse(true);
     }
 
-    private void Compose(Active active, Pose pose)
+    /// <summary>Stretches a reach in time until no joint turns more than <see cref="MaxTurnPerFrame"/> between two
+    /// frames at 30 Hz: blending in from the incoming posture while the clips move adds the two speeds, and an incoming
+    /// posture far from the clips' start (a T-pose, an arm raised by another MMU) adds a lot. The composed motion is
+    /// played once (about a millisecond) and the reach and its blend-in are lengthened by the excess.</summary>
+    private Active Paced(Active active)
+    {
+        for (var attempt = 0; attempt < 5; attempt++)
+        {
+            var peak = PeakTurnDegrees(active);
+            if (peak <= MaxTurnPerFrame)
+            {
+                break;
+            }
+
+            var scale = peak / MaxTurnPerFrame * 1.02;
+            active = new Active(active.InstructionId, active.Plan, active.Options with { BlendInDuration = active.Options.BlendInDuration * scale }, active.Start, active.Duration * scale, active.Correction);
+        }
+
+        return active;
+    }
+
+    private double PeakTurnDegrees(Active active)
+    {
+        var s = _skeleton!;
+        var pose = active.Start.Clone();
+        var gp = new Vector3D[s.Count];
+        var previous = new QuaternionD[s.Count];
+        var current = new QuaternionD[s.Count];
+        s.Forward(pose, gp, previous);
+        var peak = 0.0;
+        const double frame = 1.0 / 30;
+        for (var t = frame; t < active.Duration + frame; t += frame)
+        {
+            Compose(active, pose, t);
+            s.Forward(pose, gp, current);
+            for (var j = 0; j < s.Count; j++)
+            {
+                peak = Math.Max(peak, QuaternionD.AngleRadians(previous[j], current[j]));
+            }
+
+            (previous, current) = (current, previous);
+        }
+
+        return peak * 180 / Math.PI;
+    }
+
+    private void Compose(Active active, Pose pose, double elapsed)
     {
         var s = _skeleton!;
         var arm = _model!.Library.Arm(active.Plan.Side);
         var blender = _model.Library.Blender(active.Plan.Side);
-        var phase = Math.Min(1, active.Elapsed / active.Duration);
+        var phase = Math.Min(1, elapsed / active.Duration);
         var reach = pose.Clone();
         blender.Evaluate(active.Plan.Weights, phase, reach);
 
@@ -350,7 +414,7 @@ public sealed class BlendReachMMU : MMUBase
             arm.SolveIk(reach, target, arm.CurrentPole(gp), gp, gr);
         }
 
-        var blendIn = active.Options.BlendInDuration <= 0 ? 1 : ReachSynthesizer.MinimumJerk(active.Elapsed / active.Options.BlendInDuration);
+        var blendIn = active.Options.BlendInDuration <= 0 ? 1 : ReachSynthesizer.MinimumJerk(elapsed / active.Options.BlendInDuration);
         foreach (var j in arm.Driven)
         {
             pose.Rotation[j] = QuaternionD.Slerp(active.Start.Rotation[j], reach.Rotation[j], blendIn);
@@ -373,9 +437,9 @@ public sealed class BlendReachMMU : MMUBase
         var body = arm.BodyAxes(pose, out _);
         var local = body.Inverse * (world - gp[arm.Pelvis]);
         var plan = _model.Plan(local, options.Side, options.Interpolate);
-        if (plan.NearestDistance > ReachModel.MaxTableDistance)
+        if (!(plan.Gap <= ReachModel.MaxReachError))
         {
-            error = string.Create(CultureInfo.InvariantCulture, $"Target is not within reach: it is {plan.NearestDistance:F3} m from the nearest reachable point (limit {ReachModel.MaxTableDistance} m).");
+            error = string.Create(CultureInfo.InvariantCulture, $"Target is not within reach: it is {plan.Gap:F3} m from the nearest reachable point (limit {ReachModel.MaxReachError} m).");
             return null;
         }
 
@@ -548,6 +612,12 @@ public sealed class BlendReachMMU : MMUBase
         public double U { get; set; }
 
         public double V { get; set; }
+
+        public double W { get; set; }
+
+        public double PredictedError { get; set; }
+
+        public double Gap { get; set; }
 
         public double[]? Weights { get; set; }
 

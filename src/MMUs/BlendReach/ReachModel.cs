@@ -1,32 +1,44 @@
-using System.Diagnostics;
 using MMICSharp.Common.Numerics;
-using MMIStandard;
 using MMUs.BlendReach.Blending;
 using MMUs.BlendReach.Kinematics;
 using MMUs.BlendReach.Table;
 
 namespace MMUs.BlendReach;
 
-/// <summary>What a target resolves to: blend parameters and weights, and how far the table is from the target.</summary>
-internal sealed record ReachPlan(ReachSide Side, double U, double V, double[] Weights, double NearestDistance, int NearestIndex, Vector3D TargetInPelvis);
+/// <summary>What a target resolves to: blend parameters and weights, how far the table's nearest entry is, how far from
+/// the target the blend will put the wrist (<paramref name="PredictedError"/>, metres), and how far the target is from
+/// the nearest point the blend reaches at all (<paramref name="Gap"/>, metres; what decides whether it is in reach).</summary>
+internal sealed record ReachPlan(ReachSide Side, double U, double V, double W, double[] Weights, double NearestDistance, int NearestIndex, Vector3D TargetInPelvis, double PredictedError, double Gap);
 
-/// <summary>Clips and lookup tables of both arms for one avatar.</summary>
+/// <summary>Clips and lookup tables of both arms for one avatar shape. Immutable and thread-safe, so MMU instances of
+/// avatars with the same proportions share one (<see cref="ReachModelCache"/>).</summary>
 internal sealed class ReachModel
 {
-    /// <summary>A target farther than this from every table entry is out of reach (the paper's 0.1 m).</summary>
-    public const double MaxTableDistance = 0.1;
+    /// <summary>A target the blend cannot bring the wrist closer to than this is out of reach, metres.</summary>
+    public const double MaxReachError = 0.025;
 
-    // Blenders of the pelvis-to-wrist chain only, and a scratch pose, for checking a plan against the real blend.
-    private readonly ClipBlender _rightChain;
-    private readonly ClipBlender _leftChain;
-    private readonly Pose _scratch;
+    /// <summary>Loads the clips onto <paramref name="avatar"/> and takes the shipped table if it was made for the same
+    /// proportions, or samples a new one if they differ. Use <see cref="ReachModelCache"/>, which does this once per
+    /// avatar shape.</summary>
+    public static ReachModel Create(string clipsFolder, string? shippedTable, MMIStandard.MAvatarDescription avatar, bool shippedTableFits)
+    {
+        var watch = System.Diagnostics.Stopwatch.StartNew();
+        var library = ClipLibrary.Load(clipsFolder, avatar);
+        var fits = shippedTableFits && shippedTable != null && File.Exists(shippedTable);
+        var table = fits ? ReachTable.ReadCsv(shippedTable!) : ReachTable.Build(library, ReachSide.Right);
+        var (cu, cv, cw) = library.Space.Cells;
+        var expected = (cu * ReachTable.DefaultSamplesPerCell, cv * ReachTable.DefaultSamplesPerCell, cw * ReachTable.DefaultSamplesPerCell);
+        if (table.Divisions != expected)
+        {
+            throw new InvalidDataException($"{shippedTable} has {table.Divisions} divisions, the clips' blend space needs {expected}; rebuild the MMU.");
+        }
+
+        return new ReachModel(library, table, watch.Elapsed, fits ? "shipped" : "rebuilt");
+    }
 
     public ReachModel(ClipLibrary library, ReachTable rightTable, TimeSpan tableTime, string tableSource)
     {
         Library = library;
-        _rightChain = new ClipBlender(library.Right, library.RightArm.ChainToWrist[1..]);
-        _leftChain = new ClipBlender(library.Left, library.LeftArm.ChainToWrist[1..]);
-        _scratch = library.Skeleton.NewPose();
         RightTable = rightTable;
         LeftTable = rightTable.Mirrored();
         TableTime = tableTime;
@@ -39,7 +51,7 @@ internal sealed class ReachModel
 
     public ReachTable LeftTable { get; }
 
-    /// <summary>How long building (or reading) the right arm's table took at set-up.</summary>
+    /// <summary>How long loading the clips and building (or reading) the right arm's table took.</summary>
     public TimeSpan TableTime { get; }
 
     /// <summary>"shipped" when the packaged CSV fitted the avatar, "rebuilt" when the table was sampled for it.</summary>
@@ -47,90 +59,88 @@ internal sealed class ReachModel
 
     public ReachTable Table(ReachSide side) => side == ReachSide.Left ? LeftTable : RightTable;
 
-    /// <summary>Loads the clips onto <paramref name="avatar"/> and takes the shipped table if it was made for the same
-    /// proportions, or samples a new one (about a tenth of a second) if the avatar's segments differ.</summary>
-    public static ReachModel Create(string clipsFolder, string? shippedTable, MAvatarDescription avatar, BlendSpaceMode? mode = null)
-    {
-        var library = ClipLibrary.Load(clipsFolder, avatar);
-        if (mode is { } m && m != library.Space.Mode)
-        {
-            library = ClipLibrary.FromClips(library.Skeleton, library.Right, m);
-        }
-
-        var watch = Stopwatch.StartNew();
-        var defaultModel = new SkeletonModel(MMICSharp.Common.DefaultAvatar.Create());
-        var fits = mode is null && shippedTable != null && File.Exists(shippedTable) && SameChain(library.RightArm, new ArmChain(defaultModel, ReachSide.Right));
-        var table = fits ? ReachTable.ReadCsv(shippedTable!) : ReachTable.Build(library, ReachSide.Right);
-        return new ReachModel(library, table, watch.Elapsed, fits ? "shipped" : "rebuilt");
-    }
-
-    /// <summary>Where the wrist ends up (pelvis frame) for blend parameters (u, v).</summary>
-    public Vector3D WristAt(ReachSide side, double u, double v)
-    {
-        var weights = Library.Space.Weights(u, v);
-        (side == ReachSide.Left ? _leftChain : _rightChain).Evaluate(weights, 1, _scratch);
-        return Library.Arm(side).WristInPelvisFrame(_scratch);
-    }
+    /// <summary>Where the wrist ends up (pelvis frame) for blend parameters (u, v, w).</summary>
+    public Vector3D WristAt(ReachSide side, double u, double v, double w) => WristAt(side, u, v, w, Library.Skeleton.NewPose(), new double[Library.Space.Count]);
 
     /// <summary>Resolves a pelvis-frame target: nearest entry through the spatial index, then (optionally) parameters
-    /// interpolated between the entries around it, then (optionally) polished on the real blend.</summary>
-    /// <remarks>The polish matters where the table's bilinear patches fit the blend poorly: near the idle clip the
-    /// polar blend changes direction fastest, and a grid cell there can be centimetres across. A few Gauss–Newton
-    /// steps on the blend itself (finite differences, each step a handful of blend evaluations) close that gap.</remarks>
+    /// interpolated in the table's tetrahedra around it, then (optionally) polished on the real blend.</summary>
+    /// <remarks>The table's linear interpolation is within a millimetre or two of the blend; the polish (a few
+    /// Levenberg–Marquardt steps on the blend itself) removes the rest, and tells how close the blend can get to a
+    /// target outside the reachable volume. The predicted error is always that of the polished parameters, so whether
+    /// a target is in reach does not depend on <paramref name="interpolate"/>.</remarks>
     public ReachPlan Plan(Vector3D targetInPelvis, ReachSide side, bool interpolate, bool polish = true)
     {
         var table = Table(side);
+        var pose = Library.Skeleton.NewPose();
+        var weights = new double[Library.Space.Count];
         var (index, distance) = table.Nearest(targetInPelvis);
-        var u = table.U(index);
-        var v = table.V(index);
-        if (interpolate)
+        var (u, v, w, _) = table.Interpolate(targetInPelvis, index);
+        var error = Vector3D.Distance(targetInPelvis, WristAt(side, u, v, w, pose, weights));
+        if (polish)
         {
-            (u, v, _) = table.Interpolate(targetInPelvis, index);
-            if (polish)
-            {
-                (u, v) = Polish(side, targetInPelvis, u, v);
-            }
+            (u, v, w, error) = Polish(side, targetInPelvis, u, v, w, error, pose, weights);
         }
 
-        var weights = Library.Space.Weights(u, v);
-        return new ReachPlan(side, u, v, weights, distance, index, targetInPelvis);
+        var gap = error;
+        if (!interpolate)
+        {
+            (u, v, w) = (table.U(index), table.V(index), table.W(index));
+            error = Vector3D.Distance(targetInPelvis, WristAt(side, u, v, w, pose, weights));
+        }
+
+        return new ReachPlan(side, u, v, w, Library.Space.Weights(u, v, w), distance, index, targetInPelvis, error, gap);
     }
 
-    private (double U, double V) Polish(ReachSide side, Vector3D target, double u, double v)
+    private Vector3D WristAt(ReachSide side, double u, double v, double w, Pose scratch, double[] weights)
     {
-        const double tolerance = 2e-4;
+        Library.Space.Weights(u, v, w, weights);
+        Library.ChainBlender(side).Evaluate(weights, 1, scratch);
+        return Library.Arm(side).WristInPelvisFrame(scratch);
+    }
+
+    private (double U, double V, double W, double Error) Polish(ReachSide side, Vector3D target, double u, double v, double w, double error, Pose pose, double[] weights)
+    {
+        const double tolerance = 1e-4;
         const double h = 1e-4;
-        var error = (target - WristAt(side, u, v)).Length;
-        for (var iteration = 0; iteration < 4 && error > tolerance; iteration++)
+        Span<double> p = [u, v, w];
+        Span<double> trial = stackalloc double[3];
+        Span<Vector3D> jacobian = stackalloc Vector3D[3];
+        var damping = 1e-6;
+        for (var iteration = 0; iteration < 10 && error > tolerance; iteration++)
         {
-            var p = WristAt(side, u, v);
-            var hu = u + h <= 1 ? h : -h;
-            var hv = v + h <= 1 ? h : -h;
-            var du = (WristAt(side, u + hu, v) - p) / hu;
-            var dv = (WristAt(side, u, v + hv) - p) / hv;
-            var e = target - p;
-            var a = Vector3D.Dot(du, du);
-            var b = Vector3D.Dot(du, dv);
-            var c = Vector3D.Dot(dv, dv);
-            var det = (a * c) - (b * b);
-            if (Math.Abs(det) < 1e-18)
+            var at = WristAt(side, p[0], p[1], p[2], pose, weights);
+            for (var axis = 0; axis < 3; axis++)
             {
-                break;
+                p.CopyTo(trial);
+                var step = p[axis] + h <= 1 ? h : -h;
+                trial[axis] += step;
+                jacobian[axis] = (WristAt(side, trial[0], trial[1], trial[2], pose, weights) - at) / step;
             }
 
-            var su = ((c * Vector3D.Dot(du, e)) - (b * Vector3D.Dot(dv, e))) / det;
-            var sv = ((a * Vector3D.Dot(dv, e)) - (b * Vector3D.Dot(du, e))) / det;
-
-            // Accept only steps that help, halving them otherwise: the blend is only piecewise smooth.
+            // Levenberg–Marquardt: (JᵀJ + λ·diag)·δ = Jᵀe. Straight down, where every azimuth meets, JᵀJ is singular
+            // and the damping picks the smallest step.
+            var e = target - at;
             var improved = false;
-            for (var scale = 1.0; scale > 0.05 && !improved; scale /= 2)
+            for (var attempt = 0; attempt < 8 && !improved; attempt++)
             {
-                var nu = Math.Clamp(u + (scale * su), 0, 1);
-                var nv = Math.Clamp(v + (scale * sv), 0, 1);
-                var ne = (target - WristAt(side, nu, nv)).Length;
+                if (!SolveNormalEquations(jacobian, e, damping, trial))
+                {
+                    damping *= 10;
+                    continue;
+                }
+
+                var nu = Math.Clamp(p[0] + trial[0], 0, 1);
+                var nv = Math.Clamp(p[1] + trial[1], 0, 1);
+                var nw = Math.Clamp(p[2] + trial[2], 0, 1);
+                var ne = Vector3D.Distance(target, WristAt(side, nu, nv, nw, pose, weights));
                 if (ne < error)
                 {
-                    (u, v, error, improved) = (nu, nv, ne, true);
+                    (p[0], p[1], p[2], error, improved) = (nu, nv, nw, ne, true);
+                    damping = Math.Max(1e-9, damping / 10);
+                }
+                else
+                {
+                    damping *= 10;
                 }
             }
 
@@ -140,25 +150,39 @@ internal sealed class ReachModel
             }
         }
 
-        return (u, v);
+        return (p[0], p[1], p[2], error);
     }
 
-    private static bool SameChain(ArmChain a, ArmChain b)
+    private static bool SolveNormalEquations(ReadOnlySpan<Vector3D> j, Vector3D e, double damping, Span<double> step)
     {
-        var sa = a.Skeleton;
-        var sb = b.Skeleton;
-        foreach (var (ia, ib) in a.ChainToWrist.Zip(b.ChainToWrist))
+        // The symmetric 3×3 system, solved by Cramer's rule.
+        var a00 = Vector3D.Dot(j[0], j[0]);
+        var a11 = Vector3D.Dot(j[1], j[1]);
+        var a22 = Vector3D.Dot(j[2], j[2]);
+        var a01 = Vector3D.Dot(j[0], j[1]);
+        var a02 = Vector3D.Dot(j[0], j[2]);
+        var a12 = Vector3D.Dot(j[1], j[2]);
+        a00 += damping * (a00 + 1e-12);
+        a11 += damping * (a11 + 1e-12);
+        a22 += damping * (a22 + 1e-12);
+        var b0 = Vector3D.Dot(j[0], e);
+        var b1 = Vector3D.Dot(j[1], e);
+        var b2 = Vector3D.Dot(j[2], e);
+        var c00 = (a11 * a22) - (a12 * a12);
+        var c01 = (a02 * a12) - (a01 * a22);
+        var c02 = (a01 * a12) - (a02 * a11);
+        var det = (a00 * c00) + (a01 * c01) + (a02 * c02);
+        if (!(Math.Abs(det) > 1e-30))
         {
-            // Component-wise: MOSIM's offset rotations are not exactly unit length, so angle formulas blur the comparison.
-            var qa = sa.OffsetRotation[ia];
-            var qb = sb.OffsetRotation[ib];
-            var same = Math.Abs(qa.X - qb.X) < 1e-12 && Math.Abs(qa.Y - qb.Y) < 1e-12 && Math.Abs(qa.Z - qb.Z) < 1e-12 && Math.Abs(qa.W - qb.W) < 1e-12;
-            if (Vector3D.Distance(sa.Offset[ia], sb.Offset[ib]) > 1e-9 || !same)
-            {
-                return false;
-            }
+            return false;
         }
 
-        return a.ChainToWrist.Length == b.ChainToWrist.Length;
+        var c11 = (a00 * a22) - (a02 * a02);
+        var c12 = (a01 * a02) - (a00 * a12);
+        var c22 = (a00 * a11) - (a01 * a01);
+        step[0] = ((c00 * b0) + (c01 * b1) + (c02 * b2)) / det;
+        step[1] = ((c01 * b0) + (c11 * b1) + (c12 * b2)) / det;
+        step[2] = ((c02 * b0) + (c12 * b1) + (c22 * b2)) / det;
+        return double.IsFinite(step[0]) && double.IsFinite(step[1]) && double.IsFinite(step[2]);
     }
 }

@@ -1,224 +1,181 @@
 namespace MMUs.BlendReach.Blending;
 
-/// <summary>How a 2D blend space turns a parameter point into clip weights (Unity's blend tree types of these names).</summary>
-public enum BlendSpaceMode
-{
-    /// <summary>Gradient band interpolation in polar space (Johansen 2009, §6.3.1): clips are compared by direction and
-    /// magnitude from the origin, so several clips along one direction (down, middle, up) blend smoothly. Needs a clip at
-    /// the origin.</summary>
-    FreeformDirectional,
-
-    /// <summary>Gradient band interpolation in Cartesian space (Johansen 2009, §6.3): for clips whose two parameters are
-    /// independent quantities rather than a direction.</summary>
-    FreeformCartesian,
-}
-
-/// <summary>A 2D freeform blend space: clip positions and the gradient-band weight function.</summary>
+/// <summary>A 3D blend space over reach direction × height × distance: the clips sit on the nodes of a rectilinear grid
+/// (every combination of their distinct azimuths, elevations and reach distances is a clip), and a point of the
+/// normalised parameter cube [0, 1]³ is blended from the eight clips at the corners of the grid cell around it, with
+/// trilinear weights.</summary>
 /// <remarks>
-/// Gradient band interpolation gives each clip i an influence <c>h_i(p) = min_j (1 − (p_ij · p_ip) / |p_ij|²)</c>,
-/// clamped to [0, 1], over every other clip j, where p_ij is the vector from clip i to clip j and p_ip from clip i to the
-/// query point; the weights are the influences normalised to sum 1. Each clip has weight 1 at its own position (every
-/// other clip's band is 0 there), and the function is continuous because it is a minimum of continuous functions.
-/// In the polar variant the vectors are measured as (difference of magnitudes / mean magnitude, angle difference · α),
-/// with the angle signed in the rotation sense from p_i to p_j; a clip at the origin has no direction, so only the
-/// magnitude part applies to its pairs.
+/// Parameter u runs along the azimuth axis (across the body to behind), v along elevation (down to up) and w along the
+/// reach distance (bent elbow to extended); 0 and 1 are the first and last values of each axis, and the grid lines in
+/// between are evenly spaced in parameter space. The weights are non-negative, sum to 1, are continuous everywhere and
+/// 1 at a clip's own node, so the blend's end points interpolate the clips' end points cell by cell.
+/// <para>Barycentric weights in tetrahedra (Kuhn's six per cell) were tried first and mix only four clips, but they fold
+/// the reachable volume next to straight down: every clip of the bottom row reaches straight down, so in the half of
+/// each tetrahedron family whose corners lie on that row the azimuth cannot change, and slivers between the grid's
+/// azimuths became unreachable. Trilinear weights change the azimuth evenly at every height.</para>
 /// </remarks>
 public sealed class BlendSpace
 {
-    private readonly double[] _x;
-    private readonly double[] _y;
-    private readonly double[] _r;
-    private readonly double[] _a;
+    private readonly int[] _clipAtNode;
 
-    // Per ordered pair (i, j): the band's direction p_ij divided by |p_ij|², and for the polar variant the mean
-    // magnitude, so a query costs a few multiplications per pair.
-    private readonly double[] _bandX;
-    private readonly double[] _bandY;
-    private readonly double[] _mean;
-
-    /// <summary>Creates a blend space.</summary>
-    /// <param name="positions">The clip positions (at least two, all distinct).</param>
-    /// <param name="mode">The interpolation.</param>
-    /// <param name="angularWeight">Johansen's α: how much an angle (radians) counts against a relative change of
-    /// magnitude in the polar variant; 2 by default.</param>
-    public BlendSpace(IReadOnlyList<(double X, double Y)> positions, BlendSpaceMode mode = BlendSpaceMode.FreeformDirectional, double angularWeight = 2)
+    /// <summary>Creates the blend space of clips at the given grid coordinates.</summary>
+    /// <param name="positions">Per clip its azimuth (degrees), elevation (degrees) and reach (fraction of the arm
+    /// length); together they must form a full grid of at least 2 × 2 × 2 nodes with one clip per node.</param>
+    /// <exception cref="ArgumentException">The clips do not form such a grid (the message names a missing or doubled node).</exception>
+    public BlendSpace(IReadOnlyList<(double Azimuth, double Elevation, double Reach)> positions)
     {
         ArgumentNullException.ThrowIfNull(positions);
-        if (positions.Count < 2)
-        {
-            throw new ArgumentException("A blend space needs at least two clips.", nameof(positions));
-        }
-
-        Mode = mode;
-        AngularWeight = angularWeight;
+        Azimuths = Axis(positions.Select(p => p.Azimuth), "azimuth");
+        Elevations = Axis(positions.Select(p => p.Elevation), "elevation");
+        Reaches = Axis(positions.Select(p => p.Reach), "reach");
         Count = positions.Count;
-        _x = positions.Select(p => p.X).ToArray();
-        _y = positions.Select(p => p.Y).ToArray();
-        _r = positions.Select(p => Math.Sqrt((p.X * p.X) + (p.Y * p.Y))).ToArray();
-        _a = positions.Select(p => Math.Atan2(p.Y, p.X)).ToArray();
-        for (var i = 0; i < Count; i++)
+        var nodes = Azimuths.Count * Elevations.Count * Reaches.Count;
+        if (nodes != Count)
         {
-            for (var j = i + 1; j < Count; j++)
-            {
-                if (Math.Abs(_x[i] - _x[j]) < 1e-12 && Math.Abs(_y[i] - _y[j]) < 1e-12)
-                {
-                    throw new ArgumentException($"Clips {i} and {j} share the position ({_x[i]}, {_y[i]}).", nameof(positions));
-                }
-            }
+            throw new ArgumentException($"The {Count} clips do not form a grid: their {Azimuths.Count} azimuths × {Elevations.Count} elevations × {Reaches.Count} reaches need {nodes} clips, one per combination.", nameof(positions));
         }
 
-        if (mode == BlendSpaceMode.FreeformDirectional && !_r.Any(r => r < 1e-12))
+        _clipAtNode = new int[nodes];
+        Array.Fill(_clipAtNode, -1);
+        for (var c = 0; c < Count; c++)
         {
-            throw new ArgumentException("A freeform directional blend space needs a clip at the origin.", nameof(positions));
-        }
-
-        _bandX = new double[Count * Count];
-        _bandY = new double[Count * Count];
-        _mean = new double[Count * Count];
-        for (var i = 0; i < Count; i++)
-        {
-            for (var j = 0; j < Count; j++)
+            var (a, e, r) = positions[c];
+            var node = Node(IndexOf(Azimuths, a), IndexOf(Elevations, e), IndexOf(Reaches, r));
+            if (_clipAtNode[node] >= 0)
             {
-                if (i == j)
-                {
-                    continue;
-                }
-
-                double bx, by;
-                var mean = (_r[i] + _r[j]) / 2;
-                if (mode == BlendSpaceMode.FreeformCartesian)
-                {
-                    bx = _x[j] - _x[i];
-                    by = _y[j] - _y[i];
-                }
-                else
-                {
-                    bx = (_r[j] - _r[i]) / mean;
-                    by = _r[i] > 1e-12 && _r[j] > 1e-12 ? Wrap(_a[j] - _a[i]) * angularWeight : 0;
-                }
-
-                var n = (bx * bx) + (by * by);
-                _bandX[(i * Count) + j] = bx / n;
-                _bandY[(i * Count) + j] = by / n;
-                _mean[(i * Count) + j] = mean;
+                throw new ArgumentException($"Clips {_clipAtNode[node]} and {c} share the grid node (azimuth {a}, elevation {e}, reach {r}).", nameof(positions));
             }
+
+            _clipAtNode[node] = c;
         }
     }
-
-    /// <summary>The interpolation.</summary>
-    public BlendSpaceMode Mode { get; }
-
-    /// <summary>Johansen's α of the polar variant.</summary>
-    public double AngularWeight { get; }
 
     /// <summary>Number of clips.</summary>
     public int Count { get; }
 
-    /// <summary>Position of clip <paramref name="i"/>.</summary>
-    /// <param name="i">Clip index.</param>
-    /// <returns>The position.</returns>
-    public (double X, double Y) Position(int i) => (_x[i], _y[i]);
+    /// <summary>The grid's azimuths in degrees, ascending (negative across the body, positive to the reaching side).</summary>
+    public IReadOnlyList<double> Azimuths { get; }
 
-    /// <summary>The clip weights at (<paramref name="x"/>, <paramref name="y"/>): non-negative, summing to 1.</summary>
-    /// <param name="x">First parameter.</param>
-    /// <param name="y">Second parameter.</param>
+    /// <summary>The grid's elevations in degrees, ascending (−90 straight down).</summary>
+    public IReadOnlyList<double> Elevations { get; }
+
+    /// <summary>The grid's reach distances as fractions of the arm length, ascending.</summary>
+    public IReadOnlyList<double> Reaches { get; }
+
+    /// <summary>Cells per axis: one less than the number of grid values.</summary>
+    public (int U, int V, int W) Cells => (Azimuths.Count - 1, Elevations.Count - 1, Reaches.Count - 1);
+
+    /// <summary>The clip at grid node (i, j, k).</summary>
+    /// <param name="i">Azimuth index.</param>
+    /// <param name="j">Elevation index.</param>
+    /// <param name="k">Reach index.</param>
+    /// <returns>The clip index.</returns>
+    public int ClipAt(int i, int j, int k) => _clipAtNode[Node(i, j, k)];
+
+    /// <summary>The normalised parameters of clip <paramref name="clip"/>'s node.</summary>
+    /// <param name="clip">Clip index.</param>
+    /// <returns>(u, v, w) in [0, 1]³.</returns>
+    public (double U, double V, double W) Parameters(int clip)
+    {
+        var node = Array.IndexOf(_clipAtNode, clip);
+        var k = node % Reaches.Count;
+        var j = node / Reaches.Count % Elevations.Count;
+        var i = node / Reaches.Count / Elevations.Count;
+        return (i / (double)Cells.U, j / (double)Cells.V, k / (double)Cells.W);
+    }
+
+    /// <summary>The clip weights at (u, v, w): at most eight non-zero, non-negative, summing to 1. Parameters outside
+    /// [0, 1] are clamped.</summary>
+    /// <param name="u">Azimuth parameter.</param>
+    /// <param name="v">Elevation parameter.</param>
+    /// <param name="w">Reach parameter.</param>
     /// <param name="weights">Receives one weight per clip.</param>
-    public void Weights(double x, double y, Span<double> weights)
+    public void Weights(double u, double v, double w, Span<double> weights)
     {
         if (weights.Length < Count)
         {
             throw new ArgumentException($"The weight buffer holds {weights.Length} values; the space has {Count} clips.", nameof(weights));
         }
 
-        var pr = Math.Sqrt((x * x) + (y * y));
-        var pa = Math.Atan2(y, x);
-        var cartesian = Mode == BlendSpaceMode.FreeformCartesian;
-        var sum = 0.0;
-        for (var i = 0; i < Count; i++)
+        weights[..Count].Clear();
+        Span<int> clips = stackalloc int[8];
+        Span<double> share = stackalloc double[8];
+        Corners(u, v, w, clips, share);
+        for (var n = 0; n < 8; n++)
         {
-            var h = 1.0;
-            double ipx, ipy = 0;
-            if (cartesian)
-            {
-                ipx = x - _x[i];
-                ipy = y - _y[i];
-            }
-            else
-            {
-                ipx = pr - _r[i];
-                if (_r[i] > 1e-12 && pr > 1e-12)
-                {
-                    ipy = Wrap(pa - _a[i]) * AngularWeight;
-                }
-            }
-
-            var row = i * Count;
-            for (var j = 0; j < Count && h > 0; j++)
-            {
-                if (j == i)
-                {
-                    continue;
-                }
-
-                var k = row + j;
-                var px = cartesian ? ipx : ipx / _mean[k];
-                h = Math.Min(h, 1 - ((_bandX[k] * px) + (_bandY[k] * ipy)));
-            }
-
-            h = Math.Max(0, h);
-            weights[i] = h;
-            sum += h;
-        }
-
-        if (sum <= 1e-300)
-        {
-            // Cannot happen for a well-formed space (the nearest clip always keeps a band); stay defined anyway.
-            var nearest = 0;
-            var best = double.MaxValue;
-            for (var i = 0; i < Count; i++)
-            {
-                var d = ((x - _x[i]) * (x - _x[i])) + ((y - _y[i]) * (y - _y[i]));
-                if (d < best)
-                {
-                    best = d;
-                    nearest = i;
-                }
-            }
-
-            weights[..Count].Clear();
-            weights[nearest] = 1;
-            return;
-        }
-
-        for (var i = 0; i < Count; i++)
-        {
-            weights[i] /= sum;
+            weights[clips[n]] += share[n];
         }
     }
 
     /// <summary>Convenience overload returning a new array.</summary>
-    /// <param name="x">First parameter.</param>
-    /// <param name="y">Second parameter.</param>
+    /// <param name="u">Azimuth parameter.</param>
+    /// <param name="v">Elevation parameter.</param>
+    /// <param name="w">Reach parameter.</param>
     /// <returns>One weight per clip.</returns>
-    public double[] Weights(double x, double y)
+    public double[] Weights(double u, double v, double w)
     {
-        var w = new double[Count];
-        Weights(x, y, w);
-        return w;
+        var weights = new double[Count];
+        Weights(u, v, w, weights);
+        return weights;
     }
 
-    private static double Wrap(double angle)
+    /// <summary>The eight clips at the corners of the grid cell around (u, v, w) and their trilinear weights.</summary>
+    /// <param name="u">Azimuth parameter, clamped to [0, 1].</param>
+    /// <param name="v">Elevation parameter, clamped to [0, 1].</param>
+    /// <param name="w">Reach parameter, clamped to [0, 1].</param>
+    /// <param name="clips">Receives eight clip indices.</param>
+    /// <param name="weights">Receives their weights (summing to 1).</param>
+    public void Corners(double u, double v, double w, Span<int> clips, Span<double> weights)
     {
-        while (angle > Math.PI)
+        var (cu, cv, cw) = Cells;
+        var (i, fu) = Split(u, cu);
+        var (j, fv) = Split(v, cv);
+        var (k, fw) = Split(w, cw);
+        for (var n = 0; n < 8; n++)
         {
-            angle -= 2 * Math.PI;
+            var du = (n >> 2) & 1;
+            var dv = (n >> 1) & 1;
+            var dw = n & 1;
+            clips[n] = ClipAt(i + du, j + dv, k + dw);
+            weights[n] = (du == 1 ? fu : 1 - fu) * (dv == 1 ? fv : 1 - fv) * (dw == 1 ? fw : 1 - fw);
+        }
+    }
+
+    private int Node(int i, int j, int k) => (((i * Elevations.Count) + j) * Reaches.Count) + k;
+
+    private static (int Cell, double Fraction) Split(double t, int cells)
+    {
+        var x = Math.Clamp(double.IsFinite(t) ? t : 0, 0, 1) * cells;
+        var cell = Math.Min((int)Math.Floor(x), cells - 1);
+        return (cell, x - cell);
+    }
+
+    private static double[] Axis(IEnumerable<double> values, string name)
+    {
+        var distinct = values.Distinct().Order().ToArray();
+        if (distinct.Length < 2)
+        {
+            throw new ArgumentException($"The clips need at least two distinct {name} values; they have {distinct.Length}.");
         }
 
-        while (angle <= -Math.PI)
+        if (distinct.Any(v => !double.IsFinite(v)))
         {
-            angle += 2 * Math.PI;
+            throw new ArgumentException($"A clip's {name} is not a finite number.");
         }
 
-        return angle;
+        return distinct;
+    }
+
+    private static int IndexOf(IReadOnlyList<double> axis, double value)
+    {
+        for (var n = 0; n < axis.Count; n++)
+        {
+            if (axis[n] == value)
+            {
+                return n;
+            }
+        }
+
+        return -1;
     }
 }
