@@ -94,7 +94,7 @@ internal static class Program
     {
         var load = Stopwatch.StartNew();
         var library = ClipLibrary.Load(clips, DefaultAvatar.Create());
-        Console.WriteLine($"clips loaded in {load.Elapsed.TotalMilliseconds:F0} ms (CPU {Process.GetCurrentProcess().TotalProcessorTime.TotalMilliseconds:F0} ms so far)");
+        Console.WriteLine($"clips loaded in {load.Elapsed.TotalMilliseconds:F0} ms (JIT included)");
         var s = library.Skeleton;
         var arm = library.RightArm;
         var gp = new Vector3D[s.Count];
@@ -115,12 +115,8 @@ internal static class Program
         }
 
         load.Restart();
-        _ = ReachTable.Build(library, ReachSide.Right);
-        Console.WriteLine($"table sampled in {load.Elapsed.TotalMilliseconds:F0} ms");
-        load.Restart();
-        var cpu = Process.GetCurrentProcess().TotalProcessorTime;
         var table = ReachTable.Build(library, ReachSide.Right);
-        Console.WriteLine($"table sampled again in {load.Elapsed.TotalMilliseconds:F0} ms (CPU {(Process.GetCurrentProcess().TotalProcessorTime - cpu).TotalMilliseconds:F0} ms)");
+        Console.WriteLine($"table sampled in {load.Elapsed.TotalMilliseconds:F0} ms");
         var (du, dv, dw) = table.Divisions;
         double sum = 0, max = 0;
         var n = 0;

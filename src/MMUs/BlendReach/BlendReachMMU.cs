@@ -62,7 +62,7 @@ public sealed class BlendReachMMU : MMUBase
     /// an avatar of the same proportions set up before ("shared", no time spent).</summary>
     public string TableReport => _tableReport;
 
-    /// <summary>Loads the clips onto the avatar and prepares the lookup tables of both arms, or takes them from an
+    /// <summary>Loads the clips onto the avatar and prepares the lookup table, or takes both from an
     /// avatar of the same proportions set up before in this process.</summary>
     /// <param name="avatarDescription">The avatar; the segments from the root to the wrists decide whether the shipped
     /// table fits and which avatars share a model.</param>

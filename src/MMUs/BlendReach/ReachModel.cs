@@ -10,8 +10,9 @@ namespace MMUs.BlendReach;
 /// the nearest point the blend reaches at all (<paramref name="Gap"/>, metres; what decides whether it is in reach).</summary>
 internal sealed record ReachPlan(ReachSide Side, double U, double V, double W, double[] Weights, double NearestDistance, int NearestIndex, Vector3D TargetInPelvis, double PredictedError, double Gap);
 
-/// <summary>Clips and lookup tables of both arms for one avatar shape. Immutable and thread-safe, so MMU instances of
-/// avatars with the same proportions share one (<see cref="ReachModelCache"/>).</summary>
+/// <summary>Clips of both arms and the lookup table (the right arm's; the left arm's is its mirror image) for one avatar
+/// shape. Immutable and thread-safe, so MMU instances of avatars with the same proportions share one
+/// (<see cref="ReachModelCache"/>).</summary>
 internal sealed class ReachModel
 {
     /// <summary>A target the blend cannot bring the wrist closer to than this is out of reach, metres.</summary>
@@ -40,16 +41,15 @@ internal sealed class ReachModel
     {
         Library = library;
         RightTable = rightTable;
-        LeftTable = rightTable.Mirrored();
         TableTime = tableTime;
         TableSource = tableSource;
     }
 
     public ClipLibrary Library { get; }
 
+    /// <summary>The right arm's table; the left arm's is its mirror image.</summary>
     public ReachTable RightTable { get; }
 
-    public ReachTable LeftTable { get; }
 
     /// <summary>How long loading the clips and building (or reading) the right arm's table took.</summary>
     public TimeSpan TableTime { get; }
@@ -57,7 +57,6 @@ internal sealed class ReachModel
     /// <summary>"shipped" when the packaged CSV fitted the avatar, "rebuilt" when the table was sampled for it.</summary>
     public string TableSource { get; }
 
-    public ReachTable Table(ReachSide side) => side == ReachSide.Left ? LeftTable : RightTable;
 
     /// <summary>Where the wrist ends up (pelvis frame) for blend parameters (u, v, w).</summary>
     public Vector3D WristAt(ReachSide side, double u, double v, double w) => WristAt(side, u, v, w, Library.Skeleton.NewPose(), new double[Library.Space.Count]);
@@ -70,11 +69,14 @@ internal sealed class ReachModel
     /// a target is in reach does not depend on <paramref name="interpolate"/>.</remarks>
     public ReachPlan Plan(Vector3D targetInPelvis, ReachSide side, bool interpolate, bool polish = true)
     {
-        var table = Table(side);
+        // The left arm's table is the right one's mirror image (the same parameters, x negated), so a left target is
+        // looked up mirrored in the right table instead of keeping a second table and index.
+        var table = RightTable;
+        var query = side == ReachSide.Left ? new Vector3D(-targetInPelvis.X, targetInPelvis.Y, targetInPelvis.Z) : targetInPelvis;
         var pose = Library.Skeleton.NewPose();
         var weights = new double[Library.Space.Count];
-        var (index, distance) = table.Nearest(targetInPelvis);
-        var (u, v, w, _) = table.Interpolate(targetInPelvis, index);
+        var (index, distance) = table.Nearest(query);
+        var (u, v, w, _) = table.Interpolate(query, index);
         var error = Vector3D.Distance(targetInPelvis, WristAt(side, u, v, w, pose, weights));
         if (polish)
         {

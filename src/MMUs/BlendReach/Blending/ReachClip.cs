@@ -7,7 +7,7 @@ namespace MMUs.BlendReach.Blending;
 /// clip's node in the blend space.</summary>
 /// <remarks>Only the driven joints are kept (spine, reaching arm, hand; every other joint of a reach clip stays in its
 /// rest values), and a joint that does not move in the clip is stored once: seventy-five clips of both arms then take
-/// about 2 MB instead of 25 MB as whole poses, which matters because the models are cached per avatar shape.</remarks>
+/// about 2 MB instead of 24 MB as whole poses, which matters because the models are cached per avatar shape.</remarks>
 internal sealed class ReachClip
 {
     private readonly QuaternionD[] _rotation;
@@ -36,7 +36,8 @@ internal sealed class ReachClip
         for (var slot = 0; slot < joints.Length; slot++)
         {
             var j = joints[slot];
-            var moves = frames.Any(f => f.Rotation[j] != frames[0].Rotation[j] || f.Translation[j] != frames[0].Translation[j]);
+            // Rounding noise does not count as motion (mirrored clips compute even their still fingers anew each frame).
+            var moves = frames.Any(f => QuaternionD.AngleRadians(f.Rotation[j], frames[0].Rotation[j]) > 1e-7 || Vector3D.Distance(f.Translation[j], frames[0].Translation[j]) > 1e-12);
             _offset[slot] = rotations.Count;
             _stride[slot] = moves ? 1 : 0;
             foreach (var frame in moves ? frames : frames.Take(1))

@@ -4,7 +4,7 @@ using MMUs.BlendReach.Kinematics;
 namespace MMUs.BlendReach.Table;
 
 /// <summary>A static 3-d tree over points for nearest-neighbour queries in O(log n) on average, so a reach target is
-/// matched against the table without scanning its ten thousand entries.</summary>
+/// matched against the table without scanning its eighteen thousand entries.</summary>
 internal sealed class KdTree
 {
     private readonly Vector3D[] _points;
@@ -15,9 +15,10 @@ internal sealed class KdTree
     private readonly double[] _z;
     private readonly double[] _split;
 
+    /// <remarks>An array is kept, not copied (the table's own positions; the tree never changes them).</remarks>
     public KdTree(IReadOnlyList<Vector3D> points)
     {
-        _points = [.. points];
+        _points = points as Vector3D[] ?? [.. points];
         _order = Enumerable.Range(0, _points.Length).ToArray();
         _axis = new int[_points.Length];
         Build(0, _points.Length, 0);
@@ -55,7 +56,7 @@ internal sealed class KdTree
             return;
         }
 
-        // Split on the axis of largest spread: the table is a curved sheet, so a fixed axis cycle would be unbalanced.
+        // Split on the axis of largest spread: the table is a curved volume, so a fixed axis cycle would be unbalanced.
         var axis = SpreadAxis(lo, hi);
         var mid = (lo + hi) / 2;
         Array.Sort(_order, lo, hi - lo, Comparer<int>.Create((a, b) =>
