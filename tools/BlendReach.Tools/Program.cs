@@ -21,6 +21,7 @@ internal static class Program
                                                                draw slices through the reachable volume and the arm
                                                                (--panels: each panel also as its own larger PNG)
           stats   [--clips DIR]                                clip end points and elbows, turn rates, table spacing, folds
+          coverage [--clips DIR] [--targets 20000]             how much of the anatomical region the table and the blend cover
           profile NAME                                         per-frame arm turn of one synthesised clip (tuning)
         """;
 
@@ -57,6 +58,9 @@ internal static class Program
             case "stats":
                 Stats(clips);
                 break;
+            case "coverage":
+                Coverage(clips, int.Parse(Option("--targets", "20000"), CultureInfo.InvariantCulture));
+                break;
             case "picture":
                 ReachPicture.Render(clips, Option("--out", Path.Combine("docs", "images", "reach-table.png")), Option("--panels", string.Empty) is { Length: > 0 } panels ? panels : null);
                 break;
@@ -88,6 +92,45 @@ internal static class Program
             Console.WriteLine($"{f,3} shoulder {T(arm.Shoulder),6:F2} elbow {T(arm.Elbow),6:F2} wrist {T(arm.Wrist),6:F2}  wrist at {gp[arm.Wrist]}");
             (a, b) = (b, a);
         }
+    }
+
+    private static void Coverage(string clips, int count)
+    {
+        // Region targets of the default avatar at rest, right hand: does the table hold each one exactly (inside one
+        // of its tetrahedra), and how close does the polished blend get?
+        var avatar = DefaultAvatar.Create("coverage");
+        var model = new ReachModelCache().Get(clips, null, avatar).Model;
+        var rest = model.Library.RestPose();
+        var region = new BlendReach.Testing.ReachRegion(avatar, model.Library.Skeleton.ToValues(rest), left: false);
+        var gp = new Vector3D[model.Library.Skeleton.Count];
+        var gr = new QuaternionD[model.Library.Skeleton.Count];
+        model.Library.Skeleton.Forward(rest, gp, gr);
+        var pelvis = gp[model.Library.RightArm.Pelvis];
+        var random = new Random(11);
+        var (exact, worst, over1mm) = (0, 0.0, 0);
+        var worstAt = (0.0, 0.0, 0.0);
+        for (var n = 0; n < count; n++)
+        {
+            var target = region.Sample(random);
+            var local = target - pelvis;
+            var (index, _) = model.RightTable.Nearest(local);
+            if (model.RightTable.Interpolate(local, index).Residual < 1e-9)
+            {
+                exact++;
+                continue;
+            }
+
+            var gap = model.Plan(local, ReachSide.Right, interpolate: true).Gap;
+            over1mm += gap > 0.001 ? 1 : 0;
+            if (gap > worst)
+            {
+                (worst, worstAt) = (gap, region.Describe(target));
+            }
+        }
+
+        Console.WriteLine(exact == count
+            ? $"{count} region targets: all inside the table's tetrahedra"
+            : $"{count} region targets: {exact} inside the table's tetrahedra; of the others {over1mm} more than 1 mm from the blend, the worst {worst * 1000:F2} mm at (reach {worstAt.Item1:F3}, height {worstAt.Item2:F3} m, azimuth {worstAt.Item3:F1} deg)");
     }
 
     private static void Stats(string clips)

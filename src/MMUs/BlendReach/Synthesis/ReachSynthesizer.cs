@@ -60,7 +60,9 @@ internal sealed class ReachSynthesizer
     /// <remarks>The transported reference already points down and back in front of the body and out above it; a bias
     /// towards the outside (and forward across the body) keeps the elbow clear of the torso. The bias depends on the
     /// direction only, faded out near straight down, so the clips of the grid's bottom row, which all reach straight
-    /// down, get the same elbow.</remarks>
+    /// down, get the same elbow. Low down across the body the across bias gives way: there the elbow stays back and
+    /// out as it is straight down, because a blend of two clips whose elbows differ a lot swings the arm's direction
+    /// off the line between them, which left targets a few degrees across from straight down out of reach.</remarks>
     public static Vector3D NaturalPole(Vector3D armDirection)
     {
         var u = armDirection.Normalized();
@@ -72,7 +74,7 @@ internal sealed class ReachSynthesizer
         var behind = Math.Clamp((azimuth - 90) / 35, 0, 1) * fade;
         var low = Math.Clamp(-elevation / 50, 0, 1);
         var high = Math.Clamp(elevation / 70, 0, 1);
-        var bias = (0.35 + (0.6 * across) + (0.3 * low) + (0.5 * behind)) * (1 - high);
+        var bias = (0.35 + (0.6 * across * (1 - (0.9 * low))) + (0.3 * low) + (0.5 * behind)) * (1 - high);
         var outward = Orthogonal(new Vector3D(1, 0, 0.6 * across), u);
         return (ReferencePole(u) + (outward * bias)).Normalized();
     }
