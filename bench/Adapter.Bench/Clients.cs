@@ -105,7 +105,7 @@ internal sealed class ThriftDoStepClient : IBenchClient
         var init = await client.Initialize(MMICSharp.Common.DefaultAvatar.Create(avatarId), [], Workload.MmuId, sessionId).ConfigureAwait(false);
         Require(init.Successful, "Initialize", sessionId, init.LogData);
         // Steps = int.MaxValue so the MMU never reaches its end event during a run.
-        var instruction = new MInstruction($"bench-{run}-{index}", "bench", "Test/Scripted") { Properties = new() { ["Steps"] = int.MaxValue.ToString(System.Globalization.CultureInfo.InvariantCulture) } };
+        var instruction = new MInstruction($"bench-{run}-{index}", "bench", "Test/Scripted") { Properties = new(StringComparer.Ordinal) { ["Steps"] = int.MaxValue.ToString(System.Globalization.CultureInfo.InvariantCulture) } };
         var assign = await client.AssignInstruction(instruction, state, Workload.MmuId, sessionId).ConfigureAwait(false);
         Require(assign.Successful, "AssignInstruction", sessionId, assign.LogData);
         return new ThriftDoStepClient(client, state, sessionId);
@@ -137,7 +137,7 @@ internal sealed class ThriftDoStepClient : IBenchClient
 
         foreach (var e in result.Events)
         {
-            if (e.Type == mmiConstants.MSimulationEvent_Exception)
+            if (string.Equals(e.Type, mmiConstants.MSimulationEvent_Exception, StringComparison.Ordinal))
             {
                 return true;
             }

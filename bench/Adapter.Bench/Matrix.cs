@@ -18,7 +18,7 @@ internal static class Matrix
 
     public static async Task<int> RunAsync(BenchSettings settings)
     {
-        var unknown = settings.Targets.Except([Raw, Thrift, Adapter, AdapterInline]).ToList();
+        var unknown = settings.Targets.Except([Raw, Thrift, Adapter, AdapterInline], StringComparer.Ordinal).ToList();
         if (unknown.Count > 0)
         {
             Console.Error.WriteLine($"Unknown target(s): {string.Join(", ", unknown)}.");
@@ -68,7 +68,7 @@ internal static class Matrix
                             cell = await MeasureAsync(target, count, settings, i => ThriftDoStepClient.ConnectEchoAsync(thriftPort, i)).ConfigureAwait(false);
                             break;
                         default:
-                            var host = target == Adapter ? adapter : adapterInline;
+                            var host = string.Equals(target, Adapter, StringComparison.Ordinal) ? adapter : adapterInline;
                             var run = $"{target}-{count}-{repeat}";
                             cell = await MeasureAsync(target, count, settings, i => ThriftDoStepClient.ConnectAdapterAsync(host.Address.Port, run, i)).ConfigureAwait(false);
                             if (adapterReplyBytes == 0)
@@ -153,10 +153,10 @@ internal static class Matrix
         var summaries = new List<Summary>();
         foreach (var first in runs[0])
         {
-            var cells = runs.Select(run => run.First(r => r.Target == first.Target && r.Clients == first.Clients)).ToList();
-            var ratios = first.Target == Thrift
-                ? []
-                : runs.Select(run => (cell: run.First(r => r.Target == first.Target && r.Clients == first.Clients), echo: run.FirstOrDefault(r => r.Target == Thrift && r.Clients == first.Clients)))
+            var cells = runs.Select(run => run.First(r => string.Equals(r.Target, first.Target, StringComparison.Ordinal) && r.Clients == first.Clients)).ToList();
+            var ratios = string.Equals(first.Target, Thrift
+, StringComparison.Ordinal) ? []
+                : runs.Select(run => (cell: run.First(r => string.Equals(r.Target, first.Target, StringComparison.Ordinal) && r.Clients == first.Clients), echo: run.FirstOrDefault(r => string.Equals(r.Target, Thrift, StringComparison.Ordinal) && r.Clients == first.Clients)))
                     .Where(x => x.echo != null).Select(x => x.cell.P50Us / x.echo!.P50Us).ToList();
             summaries.Add(new Summary(first.Target, first.Clients, Median(cells.Select(c => c.StepsPerSecond)), Median(cells.Select(c => c.P50Us)), Median(cells.Select(c => c.P99Us)),
                 ratios.Count > 0 ? Median(ratios) : null, ratios.Count > 0 ? ratios.Min() : null, ratios.Count > 0 ? ratios.Max() : null,
@@ -200,21 +200,21 @@ internal static class Matrix
         md.AppendLine();
         foreach (var target in new[] { Adapter, AdapterInline }.Where(settings.Targets.Contains))
         {
-            var rows = summaries.Where(r => r.Target == target && r.Ratio != null).ToList();
+            var rows = summaries.Where(r => string.Equals(r.Target, target, StringComparison.Ordinal) && r.Ratio != null).ToList();
             if (rows.Count > 0)
             {
                 var worst = rows.MaxBy(r => r.Ratio!.Value)!;
                 md.AppendLine(c, $"- {Describe(target)}: p50 ≤ 1.25× bare Thrift echo — {(worst.Ratio <= 1.25 ? "met" : "missed")} on the medians (worst {worst.Ratio:0.00}× at {worst.Clients} clients; {string.Join(", ", rows.Select(r => $"{r.Clients}: {r.Ratio:0.00}×"))}); single runs ranged {rows.Min(r => r.RatioMin):0.00}–{rows.Max(r => r.RatioMax):0.00}×");
             }
 
-            var at16 = summaries.FirstOrDefault(r => r.Target == target && r.Clients == 16);
+            var at16 = summaries.FirstOrDefault(r => string.Equals(r.Target, target, StringComparison.Ordinal) && r.Clients == 16);
             if (at16 != null)
             {
-                var echo16 = summaries.FirstOrDefault(r => r.Target == Thrift && r.Clients == 16);
+                var echo16 = summaries.FirstOrDefault(r => string.Equals(r.Target, Thrift, StringComparison.Ordinal) && r.Clients == 16);
                 md.AppendLine(c, $"- {Describe(target)}: ≥ 10,000 DoStep/s at 16 clients — {(at16.StepsPerSecond >= 10_000 ? "met" : "missed")} ({at16.StepsPerSecond:N0}/s{(echo16 != null ? $"; the bare Thrift echo: {echo16.StepsPerSecond:N0}/s" : "")})");
             }
 
-            var at64 = summaries.FirstOrDefault(r => r.Target == target && r.Clients == 64);
+            var at64 = summaries.FirstOrDefault(r => string.Equals(r.Target, target, StringComparison.Ordinal) && r.Clients == 64);
             if (at64 != null)
             {
                 md.AppendLine(c, $"- {Describe(target)}: 64 clients all served — {(at64.AllServed && at64.FailedSteps == 0 ? "met" : "missed")} (fewest calls of one client in any run: {at64.FewestCalls:N0})");
@@ -234,8 +234,8 @@ internal static class Matrix
                 md.AppendLine("| --- | ---: | ---: | ---: | ---: | ---: | --- | ---: |");
                 foreach (var r in runs[i])
                 {
-                    var echo = runs[i].FirstOrDefault(b => b.Target == Thrift && b.Clients == r.Clients);
-                    var ratio = echo == null || r.Target == Thrift ? "" : (r.P50Us / echo.P50Us).ToString("0.00×", c);
+                    var echo = runs[i].FirstOrDefault(b => string.Equals(b.Target, Thrift, StringComparison.Ordinal) && b.Clients == r.Clients);
+                    var ratio = echo == null || string.Equals(r.Target, Thrift, StringComparison.Ordinal) ? "" : (r.P50Us / echo.P50Us).ToString("0.00×", c);
                     md.AppendLine(c, $"| {Describe(r.Target)} | {r.Clients} | {r.StepsPerSecond:N0} | {r.P50Us:N1} | {r.P99Us:N1} | {ratio} | {r.MinCallsPerClient:N0}–{r.MaxCallsPerClient:N0}{(r.AllServed ? "" : $", {r.FailedClients} clients failed")} | {r.CpuUsPerStep:N1} |");
                 }
             }

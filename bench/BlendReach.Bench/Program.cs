@@ -99,8 +99,8 @@ internal static class Program
         foreach (var (mode, properties, meanLimit, maxLimit) in new (string, Dictionary<string, string>, double, double)[]
         {
             ("interpolated (default)", [], 0.010, 0.025),
-            ("+ Refine=true", new() { ["Refine"] = "true" }, 0.001, 0.001),
-            ("nearest entry (Interpolate=false)", new() { ["Interpolate"] = "false" }, double.PositiveInfinity, double.PositiveInfinity),
+            ("+ Refine=true", new(StringComparer.Ordinal) { ["Refine"] = "true" }, 0.001, 0.001),
+            ("nearest entry (Interpolate=false)", new(StringComparer.Ordinal) { ["Interpolate"] = "false" }, double.PositiveInfinity, double.PositiveInfinity),
         })
         {
             var outcomes = targets.Select(t => (t.Left, t.Target, Outcome: ReachDriver.Run(mmu, avatar, start, t.Target, t.Left, properties))).ToList();

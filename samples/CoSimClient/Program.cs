@@ -16,7 +16,7 @@ if (!MIPAddress.TryParse(registerText, out var registerAddress, out var error))
 // 1. The register knows every MMU and which adapters offer it.
 await using var register = new MMIRegisterServiceClient(registerAddress!);
 var offered = await register.GetAvailableMMUs(string.Empty);
-var (description, adapters) = offered.FirstOrDefault(m => m.Key.ID == mmuId);
+var (description, adapters) = offered.FirstOrDefault(m => string.Equals(m.Key.ID, mmuId, StringComparison.Ordinal));
 if (description is null || adapters is not { Count: > 0 })
 {
     Console.Error.WriteLine($"No adapter offers {mmuId}; available: {string.Join(", ", offered.Keys.Select(d => d.ID))}");
@@ -35,7 +35,7 @@ Check(await adapter.Initialize(avatar, [], mmuId, session), "Initialize");
 var skeleton = new IntermediateSkeleton();
 skeleton.InitializeAnthropometry(avatar);
 var posture = skeleton.GetCurrentPostureValues(avatar.AvatarID);
-var instruction = new MInstruction("nod", "Nod", description.MotionType) { Properties = new() { ["Response"] = "1" } };
+var instruction = new MInstruction("nod", "Nod", description.MotionType) { Properties = new(StringComparer.Ordinal) { ["Response"] = "1" } };
 Check(await adapter.AssignInstruction(instruction, new MSimulationState(posture, posture), mmuId, session), "AssignInstruction");
 
 // 4. Step at 30 Hz until the MMU says the instruction ended; apply each result and read the neck angle.
@@ -48,7 +48,7 @@ for (var frame = 1; frame <= 30 * 20; frame++)
     var neck = MQuaternionExtensions.ToEuler(skeleton.GetLocalJointRotation(avatar.AvatarID, MJointType.C4C5Joint));
     var events = string.Join(" ", (result.Events ?? []).Select(e => e.Type));
     Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"frame {frame,3}  t={frame * dt:0.000} s  neck x={neck.X,8:0.00} y={neck.Y,8:0.00} z={neck.Z,8:0.00}  {events}"));
-    if (result.Events?.Any(e => e.Type == mmiConstants.MSimulationEvent_End) == true)
+    if (result.Events?.Any(e => string.Equals(e.Type, mmiConstants.MSimulationEvent_End, StringComparison.Ordinal)) == true)
     {
         await adapter.CloseSession(session);
         Console.WriteLine("end");

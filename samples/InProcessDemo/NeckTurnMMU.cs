@@ -24,7 +24,7 @@ public sealed class NeckTurnMMU : MMUBase
     [MParameter("Duration", "float", "Duration of the turn in seconds. Default 1.5.", false)]
     public override MBoolResponse AssignInstruction(MInstruction instruction, MSimulationState simulationState)
     {
-        var properties = instruction.Properties ?? new Dictionary<string, string>();
+        var properties = instruction.Properties ?? new Dictionary<string, string>(StringComparer.Ordinal);
         _angleDegrees = properties.GetValue(out double angle, "Angle") ? angle : 45;
         _durationSeconds = properties.GetValue(out double duration, "Duration") && duration > 0 ? duration : 1.5;
 

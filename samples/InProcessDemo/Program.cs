@@ -40,7 +40,7 @@ static int Run(DirectoryInfo output, int fps, double angle)
     const string avatarId = "demo-avatar";
     var avatar = DefaultAvatar.Create(avatarId);
     var mmu = new NeckTurnMMU();
-    var init = mmu.Initialize(avatar, new Dictionary<string, string>());
+    var init = mmu.Initialize(avatar, new Dictionary<string, string>(StringComparer.Ordinal));
     if (!init.Successful)
     {
         Console.Error.WriteLine("Initialize failed: " + string.Join("; ", init.LogData ?? new List<string>()));
@@ -53,7 +53,7 @@ static int Run(DirectoryInfo output, int fps, double angle)
 
     var instruction = new MInstruction(MInstructionFactory.GenerateID(), "NeckTurn", "Pose/NeckTurn")
     {
-        Properties = new Dictionary<string, string> { ["Angle"] = angle.ToString(CultureInfo.InvariantCulture), ["Duration"] = "1.5" },
+        Properties = new Dictionary<string, string>(StringComparer.Ordinal) { ["Angle"] = angle.ToString(CultureInfo.InvariantCulture), ["Duration"] = "1.5" },
     };
     var assigned = mmu.AssignInstruction(instruction, new MSimulationState(posture, posture));
     if (!assigned.Successful)
@@ -84,7 +84,7 @@ static int Run(DirectoryInfo output, int fps, double angle)
         var yaw = MQuaternionExtensions.ToEuler(reader.GetLocalJointRotation(avatarId, MJointType.C4C5Joint)).Y;
         yaw = yaw > 180 ? yaw - 360 : yaw;
         var events = string.Join(" ", (result.Events ?? new List<MSimulationEvent>()).Select(e => e.Type));
-        ended = result.Events?.Any(e => e.Type == mmiConstants.MSimulationEvent_End) == true;
+        ended = result.Events?.Any(e => string.Equals(e.Type, mmiConstants.MSimulationEvent_End, StringComparison.Ordinal)) == true;
 
         Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{frame,5}   {frame * dt,8:0.000}   {yaw,14:0.00}   {events}"));
         csv.WriteField(frame);

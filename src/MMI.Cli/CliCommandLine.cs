@@ -232,7 +232,7 @@ public static class CliCommandLine
             }
 
             var problems = await ValidateCommand.ValidateAsync(target, new ValidationOptions(!parse.GetValue(noLoad), TimeSpan.FromSeconds(parse.GetValue(timeout)))).ConfigureAwait(false);
-            Out(parse).Write(parse.GetValue(format) == "json" ? PackageValidation.RenderJson(problems, target) : PackageValidation.RenderText(problems, target));
+            Out(parse).Write(string.Equals(parse.GetValue(format), "json", StringComparison.Ordinal) ? PackageValidation.RenderJson(problems, target) : PackageValidation.RenderText(problems, target));
             return problems.Count(p => p.Severity == ManifestSeverity.Error);
         });
         return command;

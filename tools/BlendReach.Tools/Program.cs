@@ -78,7 +78,7 @@ internal static class Program
         // Per-frame turn of the arm joints of one synthesised clip at its unpaced duration (for tuning the synthesis).
         var skeleton = new SkeletonModel(DefaultAvatar.Create());
         var synthesizer = new ReachSynthesizer(skeleton);
-        var spec = ReachClipSpec.Defaults.First(c => c.Name == name);
+        var spec = ReachClipSpec.Defaults.First(c => string.Equals(c.Name, name, StringComparison.Ordinal));
         var frames = synthesizer.Synthesize(spec, synthesizer.NaturalDuration(spec));
         var arm = new ArmChain(skeleton, ReachSide.Right);
         var gp = new Vector3D[skeleton.Count];

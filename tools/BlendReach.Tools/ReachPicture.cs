@@ -26,8 +26,8 @@ internal static class ReachPicture
     {
         var avatar = DefaultAvatar.Create("picture");
         var mmu = new BlendReachMMU();
-        var defaultClips = Path.GetFullPath(clipsFolder) == Path.GetFullPath(Path.Combine("src", "MMUs", "BlendReach", "Clips"));
-        var init = mmu.Initialize(avatar, defaultClips ? [] : new() { ["ClipsFolder"] = clipsFolder });
+        var defaultClips = string.Equals(Path.GetFullPath(clipsFolder), Path.GetFullPath(Path.Combine("src", "MMUs", "BlendReach", "Clips")), StringComparison.Ordinal);
+        var init = mmu.Initialize(avatar, defaultClips ? [] : new(global::System.StringComparer.Ordinal) { ["ClipsFolder"] = clipsFolder });
         if (!init.Successful)
         {
             throw new InvalidOperationException(string.Join("; ", init.LogData));
@@ -215,7 +215,7 @@ internal static class ReachPicture
             var target = shoulder + (ReachSynthesizer.Direction(az, el) * (reach * length));
             var instruction = new MInstruction($"picture-{n}", "reach", "Pose/Reach")
             {
-                Properties = new() { ["TargetPosition"] = FormattableString.Invariant($"{target.X:R},{target.Y:R},{target.Z:R}") },
+                Properties = new(StringComparer.Ordinal) { ["TargetPosition"] = FormattableString.Invariant($"{target.X:R},{target.Y:R},{target.Z:R}") },
             };
             var start = new MAvatarPostureValues("picture", rest);
             if (!mmu.AssignInstruction(instruction, new MSimulationState(start, start)).Successful)
@@ -231,7 +231,7 @@ internal static class ReachPicture
                 posture = result.Posture.PostureData;
                 skeleton.Forward(skeleton.FromValues(posture), gp, gr);
                 path.Add(gp[arm.Wrist]);
-                if (result.Events.Any(e => e.Type == "end"))
+                if (result.Events.Any(e => string.Equals(e.Type, "end", StringComparison.Ordinal)))
                 {
                     break;
                 }

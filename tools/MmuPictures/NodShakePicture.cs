@@ -73,7 +73,7 @@ internal static class NodShakePicture
     {
         var avatar = DefaultAvatar.Create(AvatarId);
         var mmu = new NodAndShakeMMU();
-        var init = mmu.Initialize(avatar, new Dictionary<string, string> { [NodAndShakeMMU.InverseLogicParameter] = inverse ? "true" : "false" });
+        var init = mmu.Initialize(avatar, new Dictionary<string, string>(StringComparer.Ordinal) { [NodAndShakeMMU.InverseLogicParameter] = inverse ? "true" : "false" });
         if (!init.Successful)
         {
             throw new InvalidOperationException(string.Join("; ", init.LogData));
@@ -98,7 +98,7 @@ internal static class NodShakePicture
         {
             var instruction = new MInstruction(MInstructionFactory.GenerateID(), "NodAndShake", "Pose/NodAndShake")
             {
-                Properties = new Dictionary<string, string> { [NodAndShakeMMU.ResponseParameter] = response },
+                Properties = new Dictionary<string, string>(StringComparer.Ordinal) { [NodAndShakeMMU.ResponseParameter] = response },
             };
             var assigned = mmu.AssignInstruction(instruction, new MSimulationState(posture, posture));
             if (!assigned.Successful)
@@ -112,12 +112,12 @@ internal static class NodShakePicture
                 posture = result.Posture;
                 time += dt;
                 recording.Add(time, HeadAngles(skeleton, posture, straightHead));
-                foreach (var e in result.Events.Where(e => e.Type != mmiConstants.MSimulationEvent_Start))
+                foreach (var e in result.Events.Where(e => !string.Equals(e.Type, mmiConstants.MSimulationEvent_Start, StringComparison.Ordinal)))
                 {
                     recording.Events.Add((time, e.Type));
                 }
 
-                ended = result.Events.Any(e => e.Type == mmiConstants.MSimulationEvent_End);
+                ended = result.Events.Any(e => string.Equals(e.Type, mmiConstants.MSimulationEvent_End, StringComparison.Ordinal));
             }
         }
 

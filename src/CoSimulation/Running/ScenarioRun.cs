@@ -114,7 +114,7 @@ internal sealed class ScenarioRun : IAsyncDisposable
         {
             try
             {
-                sceneId = await register.CreateSessionID(new Dictionary<string, string>(), _cancellation).ConfigureAwait(false);
+                sceneId = await register.CreateSessionID(new Dictionary<string, string>(StringComparer.Ordinal), _cancellation).ConfigureAwait(false);
                 var available = await register.GetAvailableMMUs(sceneId, _cancellation).ConfigureAwait(false);
                 foreach (var (description, addresses) in available ?? [])
                 {
@@ -171,7 +171,7 @@ internal sealed class ScenarioRun : IAsyncDisposable
                 offer = match[0];
             }
 
-            var avatarIndex = _avatars.FindIndex(a => a.Spec.Id == spec.AvatarId);
+            var avatarIndex = _avatars.FindIndex(a => string.Equals(a.Spec.Id, spec.AvatarId, StringComparison.Ordinal));
             var avatar = _avatars[avatarIndex];
 
             // Round robin over the adapters that offer the MMU, by avatar, so a large scene spreads over adapters.
@@ -200,7 +200,7 @@ internal sealed class ScenarioRun : IAsyncDisposable
         {
             var mso = new MSceneObject(sceneObject.Id, sceneObject.Name, new MTransform(sceneObject.Id, sceneObject.Position, sceneObject.Rotation))
             {
-                Properties = new Dictionary<string, string>(sceneObject.Properties),
+                Properties = new Dictionary<string, string>(sceneObject.Properties, StringComparer.Ordinal),
             };
             _scene.Apply(new MSceneUpdate { AddedSceneObjects = [mso] }, deepCopy: true);
         }
@@ -215,14 +215,14 @@ internal sealed class ScenarioRun : IAsyncDisposable
                 var loaded = await Call(first, "LoadMMUs", ct => session.Client.LoadMMUs([.. session.MmuIds], session.SessionId, ct)).ConfigureAwait(false);
                 foreach (var mmuId in session.MmuIds)
                 {
-                    var user = _instructions.First(i => i.Session == session && i.MmuId == mmuId);
+                    var user = _instructions.First(i => i.Session == session && string.Equals(i.MmuId, mmuId, StringComparison.Ordinal));
                     if (loaded is null || !loaded.ContainsKey(mmuId))
                     {
                         throw Failure(user, "the adapter could not load the MMU (LoadMMUs did not return it)");
                     }
 
                     await Call(user, "Initialize", async ct =>
-                        Check(await session.Client.Initialize(avatar.Spec.Description, new Dictionary<string, string>(), mmuId, session.SessionId, ct).ConfigureAwait(false), "Initialize")).ConfigureAwait(false);
+                        Check(await session.Client.Initialize(avatar.Spec.Description, new Dictionary<string, string>(StringComparer.Ordinal), mmuId, session.SessionId, ct).ConfigureAwait(false), "Initialize")).ConfigureAwait(false);
                 }
 
                 // The full scene first; the frame loop pushes only deltas afterwards.
@@ -292,13 +292,13 @@ internal sealed class ScenarioRun : IAsyncDisposable
     {
         // An avatar has one instance of each MMU per session, and a second AssignInstruction would silently replace
         // the running one (as in MOSIM); say so instead.
-        if (_instructions.FirstOrDefault(i => i != instruction && i.Status == InstructionStatus.Running && i.Session == instruction.Session && i.MmuId == instruction.MmuId) is { } busy)
+        if (_instructions.FirstOrDefault(i => i != instruction && i.Status == InstructionStatus.Running && i.Session == instruction.Session && string.Equals(i.MmuId, instruction.MmuId, StringComparison.Ordinal)) is { } busy)
         {
             throw Failure(instruction, $"its MMU is still running instruction {busy.Spec.Id} for avatar {instruction.Avatar.Spec.Id}; an MMU runs one instruction at a time per avatar, so start it after {busy.Spec.Id}:end");
         }
 
         var posture = instruction.Avatar.Recording.Frames[^1];
-        var properties = new Dictionary<string, string>(instruction.Spec.Properties) { ["MMUID"] = instruction.MmuId };
+        var properties = new Dictionary<string, string>(instruction.Spec.Properties, StringComparer.Ordinal) { ["MMUID"] = instruction.MmuId };
         var mInstruction = new MInstruction(instruction.Spec.Id, instruction.Spec.Name, instruction.MotionType)
         {
             Properties = properties,
@@ -344,15 +344,15 @@ internal sealed class ScenarioRun : IAsyncDisposable
                     var reference = string.IsNullOrEmpty(e.Reference) ? instruction.Spec.Id : e.Reference;
                     avatar.Recording.Events.Add(new RecordedEvent(_frame, end, avatar.Spec.Id, reference, instruction.MmuId, e.Type ?? string.Empty, e.Name ?? string.Empty));
                     _log.Record(reference, e.Type ?? string.Empty, end);
-                    if (e.Type == mmiConstants.MSimulationEvent_Exception)
+                    if (string.Equals(e.Type, mmiConstants.MSimulationEvent_Exception, StringComparison.Ordinal))
                     {
                         exception ??= string.IsNullOrEmpty(e.Name) ? "the MMU raised an exception event" : $"the MMU raised an exception event: {e.Name}";
                     }
-                    else if (reference == instruction.Spec.Id && e.Type == mmiConstants.MSimulationEvent_End)
+                    else if (string.Equals(reference, instruction.Spec.Id, StringComparison.Ordinal) && string.Equals(e.Type, mmiConstants.MSimulationEvent_End, StringComparison.Ordinal))
                     {
                         instruction.Status = InstructionStatus.Finished;
                     }
-                    else if (reference == instruction.Spec.Id && e.Type == mmiConstants.MSimulationEvent_Abort)
+                    else if (string.Equals(reference, instruction.Spec.Id, StringComparison.Ordinal) && string.Equals(e.Type, mmiConstants.MSimulationEvent_Abort, StringComparison.Ordinal))
                     {
                         instruction.Status = InstructionStatus.Aborted;
                     }
@@ -512,7 +512,7 @@ internal sealed class ScenarioRun : IAsyncDisposable
 
         foreach (var address in addresses)
         {
-            if (!offer.Addresses.Any(a => Key(a) == Key(address)))
+            if (!offer.Addresses.Any(a => string.Equals(Key(a), Key(address), StringComparison.Ordinal)))
             {
                 offer.Addresses.Add(address);
             }

@@ -173,7 +173,7 @@ internal sealed class ScenarioParser
         string avatar;
         if (OptionalString(item, "avatar") is { } given)
         {
-            if (!avatars.Any(a => a.Id == given))
+            if (!avatars.Any(a => string.Equals(a.Id, given, StringComparison.Ordinal)))
             {
                 throw Error(item, "avatar", $"no avatar '{given}' (avatars: {string.Join(", ", avatars.Select(a => a.Id))})");
             }
@@ -226,7 +226,7 @@ internal sealed class ScenarioParser
                 ParentToConstraint = new MTransform(id, position, rotation),
                 WeightingFactor = 1,
             },
-            Properties = new Dictionary<string, string>(Properties(item)),
+            Properties = new Dictionary<string, string>(Properties(item), StringComparer.Ordinal),
         };
     }
 
@@ -400,7 +400,7 @@ internal sealed class ScenarioParser
             if (!allowed.Contains(property.Name, StringComparer.Ordinal))
             {
                 throw new ScenarioException(_source, Line(property), Column(property), property.Path,
-                    $"unknown field '{property.Name}' (allowed: {string.Join(", ", allowed.Where(a => a != "$schema"))})");
+                    $"unknown field '{property.Name}' (allowed: {string.Join(", ", allowed.Where(a => !string.Equals(a, "$schema", StringComparison.Ordinal)))})");
             }
         }
     }

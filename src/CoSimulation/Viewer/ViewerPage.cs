@@ -61,7 +61,7 @@ public static class ViewerPage
             avatars.Add(BuildAvatar(recording));
         }
 
-        var events = EventLog.Merge(recordings).Select(e => new Dictionary<string, object>
+        var events = EventLog.Merge(recordings).Select(e => new Dictionary<string, object>(StringComparer.Ordinal)
         {
             ["frame"] = e.Frame,
             ["time"] = e.Time,
@@ -74,7 +74,7 @@ public static class ViewerPage
 
         // The timeline runs long enough for the longest recording, in steps of the first one's frame time.
         var duration = recordings.Max(r => Math.Max(0, r.Frames.Count - 1) * r.FrameTime);
-        return new Dictionary<string, object>
+        return new Dictionary<string, object>(StringComparer.Ordinal)
         {
             ["title"] = title,
             ["frameTime"] = frameTime,
@@ -110,7 +110,7 @@ public static class ViewerPage
             frames.Add(flat);
         }
 
-        return new Dictionary<string, object>
+        return new Dictionary<string, object>(StringComparer.Ordinal)
         {
             ["id"] = recording.AvatarId,
             ["frameTime"] = recording.FrameTime,

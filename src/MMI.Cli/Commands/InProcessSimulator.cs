@@ -108,7 +108,7 @@ internal static class InProcessSimulator
         await using (running.ConfigureAwait(false))
         {
             var instance = running.Instance;
-            var initialize = (options.InitializeProperties ?? new Dictionary<string, string>()).ToDictionary(p => p.Key, p => p.Value, StringComparer.Ordinal);
+            var initialize = (options.InitializeProperties ?? new Dictionary<string, string>(StringComparer.Ordinal)).ToDictionary(p => p.Key, p => p.Value, StringComparer.Ordinal);
             if (Refused(await instance.InitializeAsync(avatar, initialize).ConfigureAwait(false), description, "Initialize") is { } initError)
             {
                 return new SimulationOutcome(recording, description, false, initError);
@@ -147,7 +147,7 @@ internal static class InProcessSimulator
                 foreach (var simulationEvent in stepped.Value.Events ?? [])
                 {
                     recording.Events.Add(new RecordedEvent(frame, frame * options.Dt, AvatarId, simulationEvent.Reference ?? InstructionId, description.ID, simulationEvent.Type ?? "", simulationEvent.Name ?? ""));
-                    ended |= simulationEvent.Type == mmiConstants.MSimulationEvent_End && (simulationEvent.Reference ?? InstructionId) == InstructionId;
+                    ended |= string.Equals(simulationEvent.Type, mmiConstants.MSimulationEvent_End, StringComparison.Ordinal) && string.Equals(simulationEvent.Reference ?? InstructionId, InstructionId, StringComparison.Ordinal);
                 }
 
                 if (ended)

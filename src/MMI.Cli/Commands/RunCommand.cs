@@ -85,7 +85,7 @@ internal static class RunCommand
                 // The register is still starting.
             }
 
-            if (offered != last)
+            if (!string.Equals(offered, last, StringComparison.Ordinal))
             {
                 last = offered;
                 stableSince = DateTime.UtcNow;
@@ -213,7 +213,7 @@ internal sealed class PlainProgressPrinter(TextWriter output)
     {
         var running = string.Join(", ", progress.RunningInstructions);
         var second = (int)Math.Floor(progress.Time);
-        if (second == _lastSecond && running == _lastRunning)
+        if (second == _lastSecond && string.Equals(running, _lastRunning, StringComparison.Ordinal))
         {
             return;
         }

@@ -85,7 +85,7 @@ public sealed class AdapterHost : IAsyncDisposable
         var sessions = new SessionRegistry();
         var description = new MAdapterDescription(options.Name, Guid.NewGuid().ToString(), MmuLanguages.CSharp, [new MIPAddress(options.Address.Address, options.Address.Port)])
         {
-            Properties = new Dictionary<string, string> { ["MMU roots"] = string.Join(Path.PathSeparator, catalog.Roots), ["Version"] = AdapterInfo.Version },
+            Properties = new Dictionary<string, string>(StringComparer.Ordinal) { ["MMU roots"] = string.Join(Path.PathSeparator, catalog.Roots), ["Version"] = AdapterInfo.Version },
         };
         var service = new AdapterService(catalog, sessions, options, description, loggers);
         var server = new ThriftServer(new MMIAdapter.AsyncProcessor(service),

@@ -218,7 +218,7 @@ internal sealed class AdapterService : MMIAdapter.IAsync
 
     public Task<Dictionary<string, string>> GetStatus(CancellationToken cancellationToken = default)
     {
-        var status = new Dictionary<string, string>
+        var status = new Dictionary<string, string>(StringComparer.Ordinal)
         {
             ["Running since"] = _runningSince.ToString("u", CultureInfo.InvariantCulture),
             ["Total Sessions"] = _sessions.SceneCount.ToString(CultureInfo.InvariantCulture),
@@ -323,10 +323,10 @@ internal sealed class AdapterService : MMIAdapter.IAsync
         Touch();
         // MOSIM's adapter looks the argument up by Name; clients that pass the ID are served as well.
         var loaded = _catalog.Loaded;
-        var match = loaded.FirstOrDefault(m => m.ID == mmuID) ?? loaded.FirstOrDefault(m => m.Description.Name == mmuID);
+        var match = loaded.FirstOrDefault(m => string.Equals(m.ID, mmuID, StringComparison.Ordinal)) ?? loaded.FirstOrDefault(m => string.Equals(m.Description.Name, mmuID, StringComparison.Ordinal));
         if (match == null && SessionId.TryParse(sessionID, out var id) && _sessions.Find(id) is { } session)
         {
-            match = session.Avatar.Instances.Select(i => i.Mmu).FirstOrDefault(m => m.ID == mmuID || m.Description.Name == mmuID);
+            match = session.Avatar.Instances.Select(i => i.Mmu).FirstOrDefault(m => string.Equals(m.ID, mmuID, StringComparison.Ordinal) || string.Equals(m.Description.Name, mmuID, StringComparison.Ordinal));
         }
 
         return Task.FromResult(match?.Description

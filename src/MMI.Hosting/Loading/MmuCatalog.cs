@@ -81,7 +81,7 @@ public sealed class MmuCatalog : IDisposable
             var changed = false;
             foreach (var (path, fingerprint) in FindCandidates())
             {
-                if (_candidates.TryGetValue(path, out var previous) && previous.Fingerprint == fingerprint)
+                if (_candidates.TryGetValue(path, out var previous) && string.Equals(previous.Fingerprint, fingerprint, StringComparison.Ordinal))
                 {
                     seen[path] = previous;
                     continue;
@@ -229,7 +229,7 @@ public sealed class MmuCatalog : IDisposable
         }
 
         var description = package.Description;
-        if (MmuLanguages.Canonicalize(description.Language) != MmuLanguages.CSharp)
+        if (!string.Equals(MmuLanguages.Canonicalize(description.Language), MmuLanguages.CSharp, StringComparison.Ordinal))
         {
             var reason = $"Language '{description.Language}' is not served by the C# adapter.";
             _logger.LogInformation("Skipped MMU package {Path}: {Reason}", path, reason);
@@ -274,7 +274,7 @@ public sealed class MmuCatalog : IDisposable
     {
         UnloadableMmuException unloadable => (unloadable.Code, unloadable.Message),
         TargetInvocationException { InnerException: { } inner } => (PackageProblemCode.ConstructorFailed, $"the MMU's constructor threw {inner.GetType().Name}: {inner.Message}"),
-        ReflectionTypeLoadException types => (PackageProblemCode.DependencyMissing, "a dependency cannot be loaded: " + string.Join("; ", types.LoaderExceptions.Where(x => x != null).Select(x => x!.Message).Distinct())),
+        ReflectionTypeLoadException types => (PackageProblemCode.DependencyMissing, "a dependency cannot be loaded: " + string.Join("; ", types.LoaderExceptions.Where(x => x != null).Select(x => x!.Message).Distinct(StringComparer.Ordinal))),
         FileNotFoundException missing => (PackageProblemCode.DependencyMissing, $"a file cannot be found: {missing.FileName ?? missing.Message}"),
         FileLoadException load => (PackageProblemCode.DependencyMissing, $"a file cannot be loaded: {load.FileName ?? load.Message} ({load.Message})"),
         BadImageFormatException bad => (PackageProblemCode.DependencyMissing, $"'{bad.FileName}' is not a .NET assembly ({bad.Message})"),
@@ -287,7 +287,7 @@ public sealed class MmuCatalog : IDisposable
         var attributed = types.Where(t => t.GetCustomAttribute<MMUDescriptionAttribute>() != null).ToArray();
         if (attributed.Length > 1)
         {
-            var named = attributed.Where(t => t.GetCustomAttribute<MMUDescriptionAttribute>()!.Name == description.Name).ToArray();
+            var named = attributed.Where(t => string.Equals(t.GetCustomAttribute<MMUDescriptionAttribute>()!.Name, description.Name, StringComparison.Ordinal)).ToArray();
             attributed = named.Length == 1 ? named : throw new UnloadableMmuException(PackageProblemCode.SeveralMmuClasses,
                 $"{assembly.GetName().Name} has several classes with [MMUDescription] ({string.Join(", ", attributed.Select(t => t.FullName))}) and not exactly one named '{description.Name}'.");
         }
@@ -308,7 +308,7 @@ public sealed class MmuCatalog : IDisposable
         var type = candidates[0];
         if (!typeof(IMotionModelUnitDev).IsAssignableFrom(type))
         {
-            var bundled = type.GetInterfaces().Any(i => i.FullName == typeof(IMotionModelUnitDev).FullName);
+            var bundled = type.GetInterfaces().Any(i => string.Equals(i.FullName, typeof(IMotionModelUnitDev).FullName, StringComparison.Ordinal));
             throw new UnloadableMmuException(PackageProblemCode.NotAnMmu, bundled
                 ? $"{type.FullName} implements a different copy of IMotionModelUnitDev than the adapter's; the package must not carry its own MMICSharp."
                 : $"{type.FullName} carries [MMUDescription] but does not implement IMotionModelUnitDev (derive it from MMUBase).");

@@ -100,7 +100,7 @@ internal sealed class Registration : IAsyncDisposable
     private async Task<bool> IsListedAsync(CancellationToken token)
     {
         var adapters = await _client.GetRegisteredAdapters(string.Empty, token).ConfigureAwait(false);
-        return adapters?.Any(a => a.ID == _description.ID) == true;
+        return adapters?.Any(a => string.Equals(a.ID, _description.ID, StringComparison.Ordinal)) == true;
     }
 
     /// <summary>Stops checking and unregisters (best effort: a register that is gone has nothing to forget).</summary>

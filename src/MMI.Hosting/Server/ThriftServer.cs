@@ -371,7 +371,7 @@ public sealed class ThriftServer : IAsyncDisposable
             TProtocolException.DEPTH_LIMIT => "structs are nested too deeply",
             _ => "the data does not follow the IDL",
         };
-        return string.IsNullOrEmpty(invalid.Message) || invalid.Message == invalid.GetType().FullName ? what + "." : $"{what} ({invalid.Message}).";
+        return string.IsNullOrEmpty(invalid.Message) || string.Equals(invalid.Message, invalid.GetType().FullName, StringComparison.Ordinal) ? what + "." : $"{what} ({invalid.Message}).";
     }
 
     private static string DescribeFailure(Exception e) => e switch

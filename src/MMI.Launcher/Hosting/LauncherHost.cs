@@ -47,7 +47,7 @@ public sealed class LauncherHost : IAsyncDisposable
     {
         var logger = loggers.CreateLogger("mmi-launcher");
         var environment = new EnvironmentLayout(options.Environment).EnsureCreated();
-        var ip = IPAddress.Parse(options.RegisterAddress.Address == "localhost" ? "127.0.0.1" : options.RegisterAddress.Address);
+        var ip = IPAddress.Parse(string.Equals(options.RegisterAddress.Address, "localhost", StringComparison.Ordinal) ? "127.0.0.1" : options.RegisterAddress.Address);
         var register = RegisterServer.Start(new RegisterOptions
         {
             Endpoint = new IPEndPoint(ip, options.RegisterAddress.Port),

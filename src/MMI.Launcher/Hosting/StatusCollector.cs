@@ -36,7 +36,7 @@ internal sealed class StatusCollector : IAsyncDisposable
             var registered = (child.Entry.Kind == Environment.ExecutableKind.Adapter
                     ? adapters.Select(a => a.Addresses?.FirstOrDefault())
                     : services.Select(s => s.Addresses?.FirstOrDefault()))
-                .Any(a => a != null && $"{a.Address}:{a.Port}" == address);
+                .Any(a => a != null && string.Equals($"{a.Address}:{a.Port}", address, StringComparison.Ordinal));
             if (registered)
             {
                 claimed.Add(address);

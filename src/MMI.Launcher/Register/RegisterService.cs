@@ -288,7 +288,7 @@ internal sealed class RegisterService : MMIRegisterService.IAsync, IDisposable
             var entries = kind == RegisterEntryKind.Adapter ? _adapters : _services;
             // A process that restarted on the same port with a new ID (as our adapter does) still answers the old entry's
             // liveness checks, so the old entry would never leave on its own.
-            replaced = entries.Values.Where(e => e.Key.Host == key.Host && e.Key.Port == key.Port && e.Key.Id != key.Id).ToArray();
+            replaced = entries.Values.Where(e => string.Equals(e.Key.Host, key.Host, StringComparison.Ordinal) && e.Key.Port == key.Port && !string.Equals(e.Key.Id, key.Id, StringComparison.Ordinal)).ToArray();
             if (entries.TryGetValue(key, out var existing))
             {
                 existing.Update(adapter, service, now);
@@ -345,7 +345,7 @@ internal sealed class RegisterService : MMIRegisterService.IAsync, IDisposable
         {
             var entries = kind == RegisterEntryKind.Adapter ? _adapters : _services;
             entries.TryGetValue(key, out entry);
-            sameId = entries.Values.Where(e => e.Key.Id == id).Select(e => e.Endpoint).ToArray();
+            sameId = entries.Values.Where(e => string.Equals(e.Key.Id, id, StringComparison.Ordinal)).Select(e => e.Endpoint).ToArray();
         }
 
         if (entry == null || !Remove(entry, RegisterRemovalReason.Unregistered, "unregistered"))

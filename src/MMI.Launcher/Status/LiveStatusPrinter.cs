@@ -30,7 +30,7 @@ internal sealed class LiveStatusPrinter
             _output.Write(prefix + text);
             _lastLineCount = text.Count(c => c == '\n');
         }
-        else if (text != _last)
+        else if (!string.Equals(text, _last, StringComparison.Ordinal))
         {
             _output.Write($"--- status {DateTime.Now:HH:mm:ss}\n{text}");
         }

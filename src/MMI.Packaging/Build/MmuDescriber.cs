@@ -69,7 +69,7 @@ internal static class MmuDescriber
         }
         catch (ReflectionTypeLoadException e)
         {
-            var reasons = e.LoaderExceptions.Where(x => x != null).Select(x => x!.Message).Distinct();
+            var reasons = e.LoaderExceptions.Where(x => x != null).Select(x => x!.Message).Distinct(StringComparer.Ordinal);
             diagnostics.Error(origin, BuildDiagnostics.LoadFailure, "a dependency of the MMU cannot be loaded: " + string.Join("; ", reasons));
             return null;
         }

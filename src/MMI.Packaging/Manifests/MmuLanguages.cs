@@ -67,5 +67,5 @@ public static class MmuLanguages
     /// <summary>Whether the value names the plain C# adapter (what MMI.NET's adapter loads).</summary>
     /// <param name="language">The value from the manifest.</param>
     /// <returns><see langword="true"/> for <c>C#</c> and its aliases, not for <c>UnityC#</c>.</returns>
-    public static bool IsCSharp(string? language) => Canonicalize(language) == CSharp;
+    public static bool IsCSharp(string? language) => string.Equals(Canonicalize(language), CSharp, StringComparison.Ordinal);
 }

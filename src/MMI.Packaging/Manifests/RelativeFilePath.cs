@@ -31,5 +31,5 @@ internal static class RelativeFilePath
     internal static string Normalize(string path) => string.Join('/', Segments(path.Trim().Replace('\\', '/')));
 
     private static string[] Segments(string unified) =>
-        unified.Split('/', StringSplitOptions.RemoveEmptyEntries).Where(s => s != ".").ToArray();
+        unified.Split('/', StringSplitOptions.RemoveEmptyEntries).Where(s => !string.Equals(s, ".", StringComparison.Ordinal)).ToArray();
 }

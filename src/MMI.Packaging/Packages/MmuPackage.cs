@@ -392,7 +392,7 @@ public sealed class MmuPackage
             .Select(e => e.Path[rootPrefix.Length..])
             .Order(StringComparer.Ordinal)
             .ToArray();
-        var descriptionFile = files.Single(f => f.Location == descriptionEntry.Location);
+        var descriptionFile = files.Single(f => string.Equals(f.Location, descriptionEntry.Location, StringComparison.Ordinal));
 
         var description = ReadDescription(source, isZip, descriptionEntry, open);
         var validation = ManifestValidator.Validate(description);
@@ -428,7 +428,7 @@ public sealed class MmuPackage
         // The validator already refused unsafe names, so this only unifies separators.
         var wanted = RelativeFilePath.Normalize(assemblyName);
         // Exact spelling first; then ignoring case, because manifests are mostly written on Windows.
-        var exact = files.Where(f => f.RelativePath == wanted).ToList();
+        var exact = files.Where(f => string.Equals(f.RelativePath, wanted, StringComparison.Ordinal)).ToList();
         var matches = exact.Count > 0 ? exact : files.Where(f => string.Equals(f.RelativePath, wanted, StringComparison.OrdinalIgnoreCase)).ToList();
         if (matches.Count == 0 && !wanted.Contains('/'))
         {

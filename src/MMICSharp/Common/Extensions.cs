@@ -41,9 +41,9 @@ public static class Extensions
                     return true;
                 }
 
-                if (text == "1" || text == "0")
+                if (string.Equals(text, "1", StringComparison.Ordinal) || string.Equals(text, "0", StringComparison.Ordinal))
                 {
-                    result = text == "1";
+                    result = string.Equals(text, "1", StringComparison.Ordinal);
                     return true;
                 }
             }

@@ -153,7 +153,7 @@ public class MMIScene : MSceneAccess.Iface
     {
         lock (_gate)
         {
-            return _objectOrder.Select(id => _objects[id]).FirstOrDefault(o => o.Name == name)!;
+            return _objectOrder.Select(id => _objects[id]).FirstOrDefault(o => string.Equals(o.Name, name, StringComparison.Ordinal))!;
         }
     }
 
@@ -176,7 +176,7 @@ public class MMIScene : MSceneAccess.Iface
     public virtual MCollider GetColliderById(string id)
     {
         var colliders = GetColliders();
-        return colliders.FirstOrDefault(c => c.ID == id) ?? GetSceneObjectByID(id)?.Collider!;
+        return colliders.FirstOrDefault(c => string.Equals(c.ID, id, StringComparison.Ordinal)) ?? GetSceneObjectByID(id)?.Collider!;
     }
 
     /// <inheritdoc/>
@@ -195,7 +195,7 @@ public class MMIScene : MSceneAccess.Iface
     /// <remarks>The mesh whose own ID matches, else the mesh of the scene object with that ID, else null.</remarks>
     public virtual MMesh GetMeshByID(string id)
     {
-        return GetMeshes().FirstOrDefault(m => m.ID == id) ?? GetSceneObjectByID(id)?.Mesh!;
+        return GetMeshes().FirstOrDefault(m => string.Equals(m.ID, id, StringComparison.Ordinal)) ?? GetSceneObjectByID(id)?.Mesh!;
     }
 
     /// <inheritdoc/>
@@ -232,7 +232,7 @@ public class MMIScene : MSceneAccess.Iface
     /// <inheritdoc/>
     public virtual MAvatar GetAvatarByName(string name)
     {
-        return GetAvatars().FirstOrDefault(a => a.Name == name)!;
+        return GetAvatars().FirstOrDefault(a => string.Equals(a.Name, name, StringComparison.Ordinal))!;
     }
 
     /// <inheritdoc/>
@@ -319,7 +319,7 @@ public class MMIScene : MSceneAccess.Iface
     /// <remarks>Attachments in which the scene object <paramref name="id"/> is parent or child.</remarks>
     public virtual List<MAttachment> GetAttachmentsByID(string id)
     {
-        return GetAttachments().Where(a => a.Parent == id || a.Child == id).ToList();
+        return GetAttachments().Where(a => string.Equals(a.Parent, id, StringComparison.Ordinal) || string.Equals(a.Child, id, StringComparison.Ordinal)).ToList();
     }
 
     /// <inheritdoc/>
@@ -344,7 +344,7 @@ public class MMIScene : MSceneAccess.Iface
     }
 
     /// <inheritdoc/>
-    public virtual Dictionary<string, string> GetStatus() => new() { ["Running"] = "True" };
+    public virtual Dictionary<string, string> GetStatus() => new(StringComparer.Ordinal) { ["Running"] = "True" };
 
     /// <inheritdoc/>
     public virtual MServiceDescription GetDescription() =>
@@ -354,7 +354,7 @@ public class MMIScene : MSceneAccess.Iface
     public virtual MBoolResponse Setup(MAvatarDescription avatar, Dictionary<string, string> properties) => new(true);
 
     /// <inheritdoc/>
-    public virtual Dictionary<string, string> Consume(Dictionary<string, string> properties) => new();
+    public virtual Dictionary<string, string> Consume(Dictionary<string, string> properties) => new(StringComparer.Ordinal);
 
     /// <inheritdoc/>
     public virtual MBoolResponse Dispose(Dictionary<string, string> properties)
@@ -380,7 +380,7 @@ public class MMIScene : MSceneAccess.Iface
         while (frontier.Count > 0)
         {
             var current = frontier.Dequeue();
-            foreach (var attachment in all.Where(a => from(a) == current))
+            foreach (var attachment in all.Where(a => string.Equals(from(a), current, StringComparison.Ordinal)))
             {
                 result.Add(attachment);
                 if (visited.Add(to(attachment)))
@@ -586,7 +586,7 @@ public class MMIScene : MSceneAccess.Iface
 
     private static Dictionary<string, string> ApplyProperties(Dictionary<string, string>? current, List<MPropertyUpdate> updates)
     {
-        var properties = current ?? new Dictionary<string, string>();
+        var properties = current ?? new Dictionary<string, string>(StringComparer.Ordinal);
         foreach (var update in updates)
         {
             if (update?.Key == null)

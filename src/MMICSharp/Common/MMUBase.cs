@@ -154,7 +154,7 @@ public class MMUBase : IMotionModelUnitDev
     /// </summary>
     public virtual Dictionary<string, string> ExecuteFunction(string name, Dictionary<string, string> parameters)
     {
-        return new Dictionary<string, string>();
+        return new Dictionary<string, string>(StringComparer.Ordinal);
     }
 
     /// <summary>A failed response carrying <paramref name="messages"/> in its log.</summary>

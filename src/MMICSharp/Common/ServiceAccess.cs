@@ -127,7 +127,7 @@ public sealed class ServiceAccess : IServiceAccess, IDisposable
     {
         ArgumentNullException.ThrowIfNull(address);
         using var client = new ThriftServiceClient<MMIServiceBase.IAsync, MMIServiceBase.Client>(address, p => new(p), ClientOptions);
-        return new MMIServiceBase.SyncFromAsync(client.Service).Consume(parameters ?? new Dictionary<string, string>());
+        return new MMIServiceBase.SyncFromAsync(client.Service).Consume(parameters ?? new Dictionary<string, string>(StringComparer.Ordinal));
     }
 
     /// <summary>Closes every connection this instance opened.</summary>

@@ -19,7 +19,7 @@ internal sealed class IdlContractResolver : DefaultContractResolver
     {
         // Public fields of generated classes are only the __isset struct; JSON keys come from properties alone.
         return base.GetSerializableMembers(objectType)
-            .Where(m => m is PropertyInfo && m.Name != IssetMemberName)
+            .Where(m => m is PropertyInfo && !string.Equals(m.Name, IssetMemberName, StringComparison.Ordinal))
             .ToList();
     }
 

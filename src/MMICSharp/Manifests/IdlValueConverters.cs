@@ -212,7 +212,7 @@ internal sealed class IdlEnumConverter : JsonConverter
             case JsonToken.String:
                 var text = ((string)reader.Value!).Trim();
                 var names = Enum.GetNames(type);
-                var name = names.FirstOrDefault(n => n == text)
+                var name = names.FirstOrDefault(n => string.Equals(n, text, StringComparison.Ordinal))
                     ?? names.FirstOrDefault(n => string.Equals(n, text, StringComparison.OrdinalIgnoreCase));
                 return name is not null
                     ? Enum.Parse(type, name)

@@ -130,7 +130,7 @@ public static class Extensions
     public static Dictionary<string, string> Clone(this Dictionary<string, string> dictionary)
     {
         ArgumentNullException.ThrowIfNull(dictionary);
-        return new Dictionary<string, string>(dictionary);
+        return new Dictionary<string, string>(dictionary, StringComparer.Ordinal);
     }
 
     /// <summary>Swaps keys and values of a joint-name map (e.g. target-engine bone name → joint type).</summary>

@@ -18,7 +18,7 @@ public static class MAvatarExtensions
 
         if (avatar.Properties != null)
         {
-            copy.Properties = new Dictionary<string, string>(avatar.Properties);
+            copy.Properties = new Dictionary<string, string>(avatar.Properties, StringComparer.Ordinal);
         }
 
         return copy;

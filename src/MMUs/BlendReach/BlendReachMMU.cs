@@ -257,7 +257,7 @@ public sealed class BlendReachMMU : MMUBase
     /// <returns>Success.</returns>
     public override MBoolResponse Abort(string? instructionID = null)
     {
-        if (instructionID is null || _active?.InstructionId == instructionID)
+        if (instructionID is null || string.Equals(_active?.InstructionId, instructionID, StringComparison.Ordinal))
         {
             _active = null;
         }

@@ -166,7 +166,7 @@ public sealed class NodAndShakeMMU : MMUBase
         {
             log.Add($"warning: no {ResponseParameter} given; the default {(DefaultResponse ? "1" : "0")} (no) is used.");
         }
-        else if (raw != "0" && raw != "1")
+        else if (!string.Equals(raw, "0", StringComparison.Ordinal) && !string.Equals(raw, "1", StringComparison.Ordinal))
         {
             log.Add($"warning: {ResponseParameter}=\"{raw}\" is neither \"0\" nor \"1\"; it counts as no.");
         }
@@ -312,7 +312,7 @@ public sealed class NodAndShakeMMU : MMUBase
             return new MBoolResponse(true) { LogData = ["NodAndShake runs no instruction; nothing to abort."] };
         }
 
-        if (!string.IsNullOrEmpty(instructionID) && instructionID != _run.InstructionId)
+        if (!string.IsNullOrEmpty(instructionID) && !string.Equals(instructionID, _run.InstructionId, StringComparison.Ordinal))
         {
             return Failure($"NodAndShake runs instruction \"{_run.InstructionId}\", not \"{instructionID}\"; nothing was aborted.");
         }
@@ -342,7 +342,7 @@ public sealed class NodAndShakeMMU : MMUBase
     {
         if (!string.Equals(name, SetupFunction, StringComparison.OrdinalIgnoreCase) && !string.Equals(name, ConsumeFunction, StringComparison.OrdinalIgnoreCase))
         {
-            return new Dictionary<string, string>
+            return new Dictionary<string, string>(StringComparer.Ordinal)
             {
                 ["Successful"] = "false",
                 ["Error"] = $"NodAndShake has no function \"{name}\"; it knows {SetupFunction} and {ConsumeFunction}.",
@@ -351,11 +351,11 @@ public sealed class NodAndShakeMMU : MMUBase
 
         if (!TryReadInverseLogic(parameters, out var inverse, out var error))
         {
-            return new Dictionary<string, string> { ["Successful"] = "false", ["Error"] = error! };
+            return new Dictionary<string, string>(StringComparer.Ordinal) { ["Successful"] = "false", ["Error"] = error! };
         }
 
         InverseLogic = inverse ?? InverseLogic;
-        return new Dictionary<string, string>
+        return new Dictionary<string, string>(StringComparer.Ordinal)
         {
             ["Successful"] = "true",
             [InverseLogicParameter] = InverseLogic ? "true" : "false",
@@ -411,7 +411,7 @@ public sealed class NodAndShakeMMU : MMUBase
         try
         {
             using var reader = new BinaryReader(new MemoryStream(data, writable: false));
-            if (reader.ReadString() != CheckpointMagic)
+            if (!string.Equals(reader.ReadString(), CheckpointMagic, StringComparison.Ordinal))
             {
                 return Failure("The data is not a NodAndShake checkpoint.");
             }
@@ -522,7 +522,7 @@ public sealed class NodAndShakeMMU : MMUBase
         return new MConstraint((instruction?.ID ?? "NodAndShake") + ":end-neck")
         {
             JointConstraint = new MJointConstraint(NeckJoint) { GeometryConstraint = geometry },
-            Properties = new Dictionary<string, string> { ["Boundary"] = "end", ["CoordinateSystem"] = coordinateSystem },
+            Properties = new Dictionary<string, string>(StringComparer.Ordinal) { ["Boundary"] = "end", ["CoordinateSystem"] = coordinateSystem },
         };
     }
 
@@ -612,7 +612,7 @@ public sealed class NodAndShakeMMU : MMUBase
     private static bool TryReadParameters(MInstruction instruction, out Parameters parameters, out string? error)
     {
         var properties = instruction.Properties ?? [];
-        var response = properties.TryGetValue(ResponseParameter, out var raw) ? raw == "1" : DefaultResponse;
+        var response = properties.TryGetValue(ResponseParameter, out var raw) ? string.Equals(raw, "1", StringComparison.Ordinal) : DefaultResponse;
 
         var velocity = DefaultAngularVelocity;
         if (properties.TryGetValue(AngularVelocityParameter, out var rawVelocity))

@@ -89,7 +89,7 @@ public static class MMUDescriptionGenerator
 
         if (!string.IsNullOrEmpty(attribute.SubMotionType))
         {
-            description.Properties = new Dictionary<string, string> { ["SubMotionType"] = attribute.SubMotionType };
+            description.Properties = new Dictionary<string, string>(StringComparer.Ordinal) { ["SubMotionType"] = attribute.SubMotionType };
         }
 
         if (parameters.Count > 0)

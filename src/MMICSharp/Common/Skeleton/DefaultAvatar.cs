@@ -90,7 +90,7 @@ public static class DefaultAvatar
 
         var h = bodyHeightMetres;
         var joints = ISDescription.GetDefaultJointList();
-        var byId = joints.ToDictionary(j => j.ID);
+        var byId = joints.ToDictionary(j => j.ID, StringComparer.Ordinal);
         void Set(string id, double x, double y, double z) => byId[id].Position = new MVector3(x, y, z);
 
         Set(ISDescription.PelvisId, 0, HipHeightRatio * h, 0);
@@ -142,7 +142,7 @@ public static class DefaultAvatar
 
         var description = new MAvatarDescription(avatarId, new MAvatarPosture(avatarId, joints))
         {
-            Properties = new Dictionary<string, string> { [BodyHeightProperty] = h.ToString("R", CultureInfo.InvariantCulture) },
+            Properties = new Dictionary<string, string>(StringComparer.Ordinal) { [BodyHeightProperty] = h.ToString("R", CultureInfo.InvariantCulture) },
         };
         return description;
     }
@@ -158,7 +158,7 @@ public static class DefaultAvatar
         {
             var ankleHeight = probe.GetGlobalJointPosition(avatarId, ankle).Y;
             var drop = -probe.GetGlobalJointRotation(avatarId, ankle).Multiply(new MVector3(0, 1, 0)).Y;
-            joints.First(j => j.ID == ball).Position = new MVector3(0, ankleHeight / drop, 0);
+            joints.First(j => string.Equals(j.ID, ball, StringComparison.Ordinal)).Position = new MVector3(0, ankleHeight / drop, 0);
         }
     }
 }

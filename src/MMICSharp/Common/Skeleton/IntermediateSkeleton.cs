@@ -455,7 +455,7 @@ public class IntermediateSkeleton : MSkeletonAccess.Iface
 
     /// <summary>Service status, as MOSIM reports it.</summary>
     /// <returns><c>{"Running": "True"}</c>.</returns>
-    public Dictionary<string, string> GetStatus() => new() { ["Running"] = "True" };
+    public Dictionary<string, string> GetStatus() => new(StringComparer.Ordinal) { ["Running"] = "True" };
 
     /// <summary>Service description with the name <see cref="ServiceName"/>, a per-instance ID and language "C#".</summary>
     /// <returns>A new description without addresses (the skeleton runs in-process).</returns>
@@ -525,7 +525,7 @@ public class IntermediateSkeleton : MSkeletonAccess.Iface
             new MAvatarPosture(description.ZeroPosture!.AvatarID, description.ZeroPosture.Joints!.Select(j => j.Clone()).ToList()));
         if (description.Properties != null)
         {
-            copy.Properties = new Dictionary<string, string>(description.Properties);
+            copy.Properties = new Dictionary<string, string>(description.Properties, StringComparer.Ordinal);
         }
 
         return copy;

@@ -102,7 +102,7 @@ public class ConstraintManager
             }
 
             // Replacing by id keeps Combine idempotent; appending blindly would duplicate ids on every frame.
-            var index = _constraints.FindIndex(c => c.ID == constraint.ID);
+            var index = _constraints.FindIndex(c => string.Equals(c.ID, constraint.ID, StringComparison.Ordinal));
             if (index >= 0)
             {
                 _constraints[index] = constraint;
@@ -129,7 +129,7 @@ public class ConstraintManager
     /// <param name="id">The <see cref="MConstraint.ID"/>.</param>
     /// <returns>Its joint constraint, or null when there is no such constraint or it is not a joint constraint.</returns>
     public virtual MJointConstraint? GetEndeffectorConstraint(string id) =>
-        _constraints.FirstOrDefault(c => c.ID == id && c.JointConstraint is not null)?.JointConstraint;
+        _constraints.FirstOrDefault(c => string.Equals(c.ID, id, StringComparison.Ordinal) && c.JointConstraint is not null)?.JointConstraint;
 
     /// <summary>Whether a joint constraint on <paramref name="type"/> is managed.</summary>
     /// <param name="type">The joint.</param>
@@ -139,7 +139,7 @@ public class ConstraintManager
     /// <summary>Whether any managed constraint (of any kind) has id <paramref name="id"/>.</summary>
     /// <param name="id">The <see cref="MConstraint.ID"/>.</param>
     /// <returns>True when one exists.</returns>
-    public virtual bool HasConstraint(string id) => _constraints.Exists(c => c.ID == id);
+    public virtual bool HasConstraint(string id) => _constraints.Exists(c => string.Equals(c.ID, id, StringComparison.Ordinal));
 
     /// <summary>Removes every managed constraint; the caller's aliased list is emptied in place.</summary>
     public virtual void Clear() => _constraints.Clear();

@@ -75,10 +75,10 @@ public class InstructionValidation
     {
         if (instruction.Properties is { } properties && properties.TryGetValue(InstructionProperties.MmuId, out var mmuId))
         {
-            return availableMMUs.Where(d => d.ID == mmuId).ToList();
+            return availableMMUs.Where(d => string.Equals(d.ID, mmuId, StringComparison.Ordinal)).ToList();
         }
 
-        return availableMMUs.Where(d => d.MotionType == instruction.MotionType).ToList();
+        return availableMMUs.Where(d => string.Equals(d.MotionType, instruction.MotionType, StringComparison.Ordinal)).ToList();
     }
 
     /// <summary>Fails when no MMU matches the motion type (or the <c>MMUID</c> property).</summary>
@@ -155,7 +155,7 @@ public class InstructionValidation
                 continue;
             }
 
-            var target = constraints.Find(c => c.ID == constraintId);
+            var target = constraints.Find(c => string.Equals(c.ID, constraintId, StringComparison.Ordinal));
             if (target is null)
             {
                 messages.Add($"Parameter '{parameter.Name}' refers to constraint '{constraintId}', which is not in the instruction's constraints.");

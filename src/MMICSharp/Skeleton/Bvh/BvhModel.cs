@@ -129,5 +129,5 @@ public sealed class BvhDocument
     /// <summary>The joint called <paramref name="name"/>, or null.</summary>
     /// <param name="name">The joint name (ordinal comparison).</param>
     /// <returns>The joint or null.</returns>
-    public BvhJoint? Find(string name) => Root.Flatten().FirstOrDefault(j => j.Name == name);
+    public BvhJoint? Find(string name) => Root.Flatten().FirstOrDefault(j => string.Equals(j.Name, name, StringComparison.Ordinal));
 }

@@ -86,16 +86,16 @@ public static class BvhReader
         while (true)
         {
             var token = tokens.Next("JOINT, End Site or }");
-            if (token == "}")
+            if (string.Equals(token, "}", StringComparison.Ordinal))
             {
                 return joint;
             }
 
-            if (token == "JOINT")
+            if (string.Equals(token, "JOINT", StringComparison.Ordinal))
             {
                 joint.Children.Add(ReadJoint(tokens));
             }
-            else if (token == "End")
+            else if (string.Equals(token, "End", StringComparison.Ordinal))
             {
                 tokens.Expect("Site");
                 tokens.Expect("{");
