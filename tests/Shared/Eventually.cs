@@ -11,14 +11,20 @@ internal static class Eventually
     private static readonly TimeSpan PollInterval = TimeSpan.FromMilliseconds(20);
 
     /// <summary>Waits until <paramref name="condition"/> is true; fails the test with <paramref name="what"/> after <paramref name="timeout"/>.</summary>
-    public static async Task HoldsAsync(Func<bool> condition, TimeSpan timeout, string what)
+    public static Task HoldsAsync(Func<bool> condition, TimeSpan timeout, string what) => HoldsAsync(condition, timeout, () => what);
+
+    /// <summary>
+    /// As <see cref="HoldsAsync(Func{bool}, TimeSpan, string)"/>, with the description built when the wait fails, so it
+    /// can show the state of that moment (a count, a child process's output).
+    /// </summary>
+    public static async Task HoldsAsync(Func<bool> condition, TimeSpan timeout, Func<string> what)
     {
         var watch = Stopwatch.StartNew();
         while (!condition())
         {
             if (watch.Elapsed > timeout)
             {
-                Assert.Fail($"Timed out after {timeout.TotalSeconds:0.#} s waiting until {what}.");
+                Assert.Fail($"Timed out after {timeout.TotalSeconds:0.#} s waiting until {what()}.");
             }
 
             await Task.Delay(PollInterval);
@@ -26,7 +32,10 @@ internal static class Eventually
     }
 
     /// <summary>Waits until the asynchronous <paramref name="condition"/> is true (exceptions count as false until the timeout).</summary>
-    public static async Task HoldsAsync(Func<Task<bool>> condition, TimeSpan timeout, string what)
+    public static Task HoldsAsync(Func<Task<bool>> condition, TimeSpan timeout, string what) => HoldsAsync(condition, timeout, () => what);
+
+    /// <summary>As <see cref="HoldsAsync(Func{Task{bool}}, TimeSpan, string)"/>, with the description built when the wait fails.</summary>
+    public static async Task HoldsAsync(Func<Task<bool>> condition, TimeSpan timeout, Func<string> what)
     {
         var watch = Stopwatch.StartNew();
         Exception? last = null;
@@ -46,7 +55,7 @@ internal static class Eventually
 
             if (watch.Elapsed > timeout)
             {
-                Assert.Fail($"Timed out after {timeout.TotalSeconds:0.#} s waiting until {what}.{(last is null ? "" : $" Last error: {last.GetType().Name}: {last.Message}")}");
+                Assert.Fail($"Timed out after {timeout.TotalSeconds:0.#} s waiting until {what()}.{(last is null ? "" : $" Last error: {last.GetType().Name}: {last.Message}")}");
             }
 
             await Task.Delay(PollInterval);
