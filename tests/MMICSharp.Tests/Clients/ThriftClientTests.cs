@@ -1,6 +1,7 @@
-using System.Diagnostics;
 using System.Net;
+using System.Net.NetworkInformation;
 using System.Net.Sockets;
+using MMI.Tests;
 using MMICSharp.Clients;
 using MMICSharp.Tests.TestSupport;
 using MMIStandard;
@@ -17,6 +18,8 @@ public class ThriftClientTests
     // healthy calls in time, short enough that the hanging one is cut off quickly.
     private static readonly ThriftClientOptions HangCutOff = new() { ConnectTimeout = TimeSpan.FromSeconds(10), CallTimeout = TimeSpan.FromSeconds(2) };
     private static readonly ThriftClientOptions Patient = new() { ConnectTimeout = TimeSpan.FromSeconds(10), CallTimeout = TimeSpan.FromSeconds(10) };
+    // How long a test waits for something that takes milliseconds before it gives up; never a measure of speed.
+    private static readonly TimeSpan Patience = TimeSpan.FromSeconds(20);
 
     private static LoopbackThriftServer Serve(FakeAdapter adapter, int port = 0) => LoopbackThriftServer.Start(new MMIAdapter.AsyncProcessor(adapter), port);
 
@@ -47,19 +50,18 @@ public class ThriftClientTests
     [Fact]
     public async Task A_port_with_nothing_listening_fails_at_once_naming_the_address_and_the_method()
     {
-        var port = FreePort();
+        using var nobody = new ReservedPort();
+        var port = nobody.Port;
         await using var client = new MMIAdapterClient(new MIPAddress("127.0.0.1", port));
 
-        var watch = Stopwatch.StartNew();
         var error = await Assert.ThrowsAsync<MmiConnectionException>(() => client.GetStatus());
 
-        // Refused, not timed out: far quicker than the 5 s default connect timeout.
+        // Refused, not timed out: the system answered the connect with a refusal, so the 5 s connect timeout never ran out.
         Assert.IsNotType<MmiTimeoutException>(error);
-        Assert.True(watch.Elapsed < TimeSpan.FromSeconds(2), $"took {watch.Elapsed}");
+        Assert.Equal(SocketError.ConnectionRefused, Assert.IsType<SocketException>(error.InnerException).SocketErrorCode);
         Assert.Contains($"127.0.0.1:{port}", error.Message, StringComparison.Ordinal);
         Assert.Contains("MMIAdapter.GetStatus", error.Message, StringComparison.Ordinal);
         Assert.Equal(("MMIAdapter", "GetStatus", "127.0.0.1", port), (error.Service, error.Method, error.Host, error.Port));
-        Assert.IsType<SocketException>(error.InnerException);
         Assert.False(client.IsConnected);
     }
 
@@ -69,12 +71,12 @@ public class ThriftClientTests
         using var listener = new UnansweredListener();
         await using var client = new MMIAdapterClient(new MIPAddress("127.0.0.1", listener.Port), Short);
 
-        var watch = Stopwatch.StartNew();
         var error = await Assert.ThrowsAsync<MmiTimeoutException>(() => client.ConnectAsync());
 
+        // Ended by the client's own deadline cancelling the attempt, not by a refusal or a reset from the system.
         Assert.True(error.WhileConnecting);
         Assert.Equal(Short.ConnectTimeout, error.Timeout);
-        Assert.InRange(watch.Elapsed, TimeSpan.FromMilliseconds(250), TimeSpan.FromSeconds(3));
+        Assert.IsAssignableFrom<OperationCanceledException>(error.InnerException);
         Assert.Contains("ConnectTimeout", error.Message, StringComparison.Ordinal);
         Assert.Contains($"127.0.0.1:{listener.Port}", error.Message, StringComparison.Ordinal);
     }
@@ -87,10 +89,10 @@ public class ThriftClientTests
         await using var client = new MMIAdapterClient(server.Address, HangCutOff);
         await client.GetStatus();
 
-        var watch = Stopwatch.StartNew();
         var error = await Assert.ThrowsAsync<MmiTimeoutException>(() => client.DoStep(0.01, State(), "mmu", "scene:avatar"));
 
-        Assert.InRange(watch.Elapsed, TimeSpan.FromMilliseconds(1900), TimeSpan.FromSeconds(8));
+        // DoStep never answers: the client's call deadline ended the call (a refusal or a reset would not be a timeout).
+        Assert.Equal(HangCutOff.CallTimeout, error.Timeout);
         Assert.False(error.WhileConnecting);
         Assert.Equal("DoStep", error.Method);
         Assert.Contains("CallTimeout", error.Message, StringComparison.Ordinal);
@@ -112,8 +114,7 @@ public class ThriftClientTests
         await using var client = new MMIAdapterClient(server.Address, Patient with { RetryIdempotentCalls = false });
         await client.GetStatus();
         await server.DisposeAsync();
-        await WaitUntil(() => server.Open == 0);
-        await Task.Delay(50);
+        await Eventually.HoldsAsync(() => ClientEndWasClosedByTheServer(port), Patience, "the server's close reaches the client's end of the connection");
 
         await using var restarted = Serve(adapter, port);
         Assert.True((await client.CreateSession("scene:avatar")).Successful);
@@ -217,16 +218,16 @@ public class ThriftClientTests
         await using var server = Serve(adapter);
         var client = new MMIAdapterClient(server.Address);
         var step = client.DoStep(0.01, State(), "mmu", "scene:avatar");
-        await adapter.StepArrived.Task.WaitAsync(TimeSpan.FromSeconds(5));
+        await adapter.StepArrived.Task.WaitAsync(Patience);
         var queued = client.GetStatus();
 
-        var watch = Stopwatch.StartNew();
         await client.DisposeAsync();
         client.Dispose();
 
-        await Assert.ThrowsAsync<ObjectDisposedException>(() => step.WaitAsync(TimeSpan.FromSeconds(5)));
-        await Assert.ThrowsAsync<ObjectDisposedException>(() => queued.WaitAsync(TimeSpan.FromSeconds(5)));
-        Assert.True(watch.Elapsed < TimeSpan.FromSeconds(2), $"took {watch.Elapsed}");
+        // ObjectDisposedException, not the MmiTimeoutException the 30 s call timeout would end them with: disposing
+        // ended the call while DoStep still hangs at the server, and the queued call was never sent.
+        await Assert.ThrowsAsync<ObjectDisposedException>(() => step.WaitAsync(Patience));
+        await Assert.ThrowsAsync<ObjectDisposedException>(() => queued.WaitAsync(Patience));
         await Assert.ThrowsAsync<ObjectDisposedException>(() => client.GetStatus());
         await Assert.ThrowsAsync<ObjectDisposedException>(() => client.ConnectAsync());
         Assert.False(client.IsConnected);
@@ -244,8 +245,7 @@ public class ThriftClientTests
 
         client.Dispose();
 
-        await WaitUntil(() => server.Open == 0);
-        Assert.Equal(0, server.Open);
+        await Eventually.HoldsAsync(() => server.Open == 0, Patience, "the server sees the connection closed");
     }
 
     [Fact]
@@ -257,10 +257,10 @@ public class ThriftClientTests
         using var cancel = new CancellationTokenSource();
 
         var step = client.DoStep(0.01, State(), "mmu", "scene:avatar", cancel.Token);
-        await adapter.StepArrived.Task.WaitAsync(TimeSpan.FromSeconds(5));
+        await adapter.StepArrived.Task.WaitAsync(Patience);
         await cancel.CancelAsync();
 
-        var error = await Assert.ThrowsAnyAsync<OperationCanceledException>(() => step.WaitAsync(TimeSpan.FromSeconds(5)));
+        var error = await Assert.ThrowsAnyAsync<OperationCanceledException>(() => step.WaitAsync(Patience));
         Assert.Equal(cancel.Token, error.CancellationToken);
         Assert.Equal("True", (await client.GetStatus())["Running"]);
         await Assert.ThrowsAnyAsync<OperationCanceledException>(() => client.GetStatus(cancel.Token));
@@ -326,23 +326,12 @@ public class ThriftClientTests
         }
     }
 
-    private static async Task WaitUntil(Func<bool> condition)
-    {
-        var watch = Stopwatch.StartNew();
-        while (!condition() && watch.Elapsed < TimeSpan.FromSeconds(5))
-        {
-            await Task.Delay(5);
-        }
-    }
-
-    private static int FreePort()
-    {
-        var listener = new TcpListener(IPAddress.Loopback, 0);
-        listener.Start();
-        var port = ((IPEndPoint)listener.LocalEndpoint).Port;
-        listener.Stop();
-        return port;
-    }
+    /// <summary>
+    /// Whether the client's end of a connection to <paramref name="serverPort"/> has received the server's FIN
+    /// (CLOSE_WAIT): from then on the client's check before a call sees the connection as closed.
+    /// </summary>
+    private static bool ClientEndWasClosedByTheServer(int serverPort) =>
+        IPGlobalProperties.GetIPGlobalProperties().GetActiveTcpConnections().Any(c => c.RemoteEndPoint.Port == serverPort && c.State == TcpState.CloseWait);
 
     /// <summary>A SynchronizationContext that drops what is posted to it, like a UI thread blocked in a synchronous call.</summary>
     private sealed class BlockedContext : SynchronizationContext

@@ -1,4 +1,3 @@
-using System.Diagnostics;
 using MMICSharp.Clients;
 using MMICSharp.Tests.TestSupport;
 using MMIStandard;
@@ -113,11 +112,12 @@ public class ThriftServiceClientTests
         await using var client = Connect(server, new ThriftClientOptions { CallTimeout = TimeSpan.FromMilliseconds(500) });
         var posture = new MAvatarPostureValues("a", new List<double> { 1 });
 
-        var watch = Stopwatch.StartNew();
         var error = await Assert.ThrowsAsync<MmiTimeoutException>(() =>
             client.Service.CalculateIKPosture(posture, new List<MConstraint>(), new Dictionary<string, string> { ["hang"] = "" }));
 
-        Assert.InRange(watch.Elapsed, TimeSpan.FromMilliseconds(450), TimeSpan.FromSeconds(3));
+        // The call never answers: the options' call timeout ended it, not a broken connection.
+        Assert.Equal(TimeSpan.FromMilliseconds(500), error.Timeout);
+        Assert.False(error.WhileConnecting);
         Assert.Equal(("MInverseKinematicsService", "CalculateIKPosture"), (error.Service, error.Method));
         Assert.Equal(posture.PostureData, (await client.Service.ComputeIK(posture, new List<MIKProperty>())).PostureData);
         Assert.Equal(2, server.Accepted);
