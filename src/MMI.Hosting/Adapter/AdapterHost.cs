@@ -63,6 +63,15 @@ public sealed class AdapterHost : IAsyncDisposable
 
     internal int Registrations => _registration?.Registrations ?? 0;
 
+    /// <summary>Attempts to reach the register that failed so far (see <see cref="Registration.FailedAttempts"/>); 0 without a registration.</summary>
+    internal int FailedRegistrationAttempts => _registration?.FailedAttempts ?? 0;
+
+    /// <summary>
+    /// Whether the adapter keeps a registration with the register: decided at start, false without a register address or
+    /// with <see cref="AdapterOptions.Register"/> off, and then it never calls the register to register.
+    /// </summary>
+    internal bool KeepsRegistration => _registration != null;
+
     /// <summary>Scans the MMU roots, starts serving and, if asked, registers.</summary>
     /// <param name="options">Address, register, MMU roots and limits.</param>
     /// <param name="loggers">Where logs go; nowhere when null.</param>

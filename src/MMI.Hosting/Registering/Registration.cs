@@ -21,6 +21,7 @@ internal sealed class Registration : IAsyncDisposable
     private readonly MMIRegisterServiceClient _client;
     private Task? _loop;
     private volatile bool _registered;
+    private int _failedAttempts;
 
     public Registration(MIPAddress register, MAdapterDescription description, TimeSpan checkInterval, ILogger logger)
     {
@@ -37,6 +38,12 @@ internal sealed class Registration : IAsyncDisposable
 
     /// <summary>Number of successful RegisterAdapter calls (more than one after a register restart).</summary>
     public int Registrations { get; private set; }
+
+    /// <summary>
+    /// Number of attempts to register or to check the registration that failed (the register unreachable or refusing)
+    /// since start: it counts up while the register is down, each attempt after the backoff.
+    /// </summary>
+    public int FailedAttempts => Volatile.Read(ref _failedAttempts);
 
     public void Start() => _loop = Task.Run(RunAsync);
 
@@ -77,6 +84,7 @@ internal sealed class Registration : IAsyncDisposable
             {
                 _registered = false;
                 failures++;
+                Interlocked.Increment(ref _failedAttempts);
                 if (failures == 1 || failures % 20 == 0)
                 {
                     _logger.LogWarning("The register at {Register} cannot be reached ({Message}); retrying every {Delay} s at most.",

@@ -7,8 +7,14 @@ namespace MmiFixture.Scripted;
 
 /// <summary>
 /// An MMU whose behaviour the test scripts through instruction and initialisation properties: how many steps until
-/// <c>end</c>, where to throw, how long to sleep. It reports what the adapter gave it through ExecuteFunction("describe").
+/// <c>end</c>, where to throw, how long to sleep, which file to wait for. It reports what the adapter gave it through
+/// ExecuteFunction("describe").
 /// </summary>
+/// <remarks>
+/// Waiting for a file holds the MMU busy for as long as the test wants and no longer: the MMU writes
+/// <c>&lt;path&gt;.started</c> when it begins to wait, and returns once the test creates <c>&lt;path&gt;</c> (at most a
+/// minute, so a failed test cannot hang the run).
+/// </remarks>
 public sealed class ScriptedMMU : MMUBase
 {
     private MInstruction? _instruction;
@@ -16,6 +22,7 @@ public sealed class ScriptedMMU : MMUBase
     private int _steps = 3;
     private int _throwAtStep = -1;
     private int _sleepMs;
+    private string? _waitForFile;
     private bool _ended;
     private int _doSteps;
 
@@ -48,6 +55,7 @@ public sealed class ScriptedMMU : MMUBase
         _steps = Int(properties, "Steps", 3);
         _throwAtStep = Int(properties, "ThrowAtStep", -1);
         _sleepMs = Int(properties, "SleepMs", 0);
+        _waitForFile = properties.GetValueOrDefault("WaitForFile");
         return new MBoolResponse(true);
     }
 
@@ -56,6 +64,11 @@ public sealed class ScriptedMMU : MMUBase
         if (_sleepMs > 0)
         {
             Thread.Sleep(_sleepMs);
+        }
+
+        if (_waitForFile != null)
+        {
+            WaitForFile(_waitForFile);
         }
 
         _step++;
@@ -121,16 +134,7 @@ public sealed class ScriptedMMU : MMUBase
                 Thread.Sleep(Int(parameters, "ms", 0));
                 return new() { ["slept"] = "true" };
             case "waitForFile":
-                // Holds the MMU busy until the test creates the file (at most a minute, so a failed test cannot hang the run);
-                // "<path>.started" tells the test that the call has reached the MMU.
-                File.WriteAllText(parameters["path"] + ".started", "");
-                var deadline = DateTime.UtcNow.AddMinutes(1);
-                while (!File.Exists(parameters["path"]) && DateTime.UtcNow < deadline)
-                {
-                    Thread.Sleep(10);
-                }
-
-                return new() { ["released"] = File.Exists(parameters["path"]).ToString() };
+                return new() { ["released"] = WaitForFile(parameters["path"]).ToString() };
             case "mutateScene":
                 // What a careless MMU does: change the object it was handed.
                 var target = SceneAccess.GetSceneObjectByID(parameters["id"]);
@@ -161,6 +165,20 @@ public sealed class ScriptedMMU : MMUBase
             default:
                 return base.ExecuteFunction(name, parameters);
         }
+    }
+
+    /// <summary>Writes <paramref name="path"/>.started, then waits until <paramref name="path"/> exists (at most a minute).</summary>
+    /// <returns>Whether the file appeared.</returns>
+    private static bool WaitForFile(string path)
+    {
+        File.WriteAllText(path + ".started", "");
+        var deadline = DateTime.UtcNow.AddMinutes(1);
+        while (!File.Exists(path) && DateTime.UtcNow < deadline)
+        {
+            Thread.Sleep(10);
+        }
+
+        return File.Exists(path);
     }
 
     private string RuntimeHelpersHash() => System.Runtime.CompilerServices.RuntimeHelpers.GetHashCode(this).ToString(CultureInfo.InvariantCulture);

@@ -15,13 +15,17 @@ public sealed class ProcessTests
     {
         await using var register = FakeRegister.Start();
         using var root = FixturePackages.CreateRoot(FixturePackages.Scripted);
-        var port = RegistrationTests.FreePort();
-        using var process = StartAdapter($"-a 127.0.0.1:{port} -r 127.0.0.1:{register.Port} -m \"{root.Path}\"");
+        // Port 0: the adapter binds a port the system chooses and registers the one it got; the calls below go there.
+        using var process = StartAdapter($"-a 127.0.0.1:0 -r 127.0.0.1:{register.Port} -m \"{root.Path}\"");
         try
         {
-            Assert.True(await register.WaitForAsync(r => r.Adapters.Count == 1), "the adapter process did not register: " + process.Output());
+            await Eventually.HoldsAsync(() => register.Adapters.Count == 1, TimeSpan.FromSeconds(20), () => "the adapter process registers; its output: " + process.Output());
             var adapter = register.Adapters.Values.Single();
-            Assert.Equal(port, adapter.Addresses[0].Port);
+            var port = adapter.Addresses[0].Port;
+            Assert.NotEqual(0, port);
+            // The console logger writes from its own thread, so the line may follow the registration.
+            await Eventually.HoldsAsync(() => process.Output().Contains($"MMUs on 127.0.0.1:{port}.", StringComparison.Ordinal), TimeSpan.FromSeconds(20),
+                () => $"the adapter logs that it serves on port {port}; its output: {process.Output()}");
 
             using var client = new MMIAdapter.Client(await ThriftConnection.OpenAsync(adapter.Addresses[0]));
             await Sessions.OpenAsync(client, "scene:avatar", FixturePackages.ScriptedId);
@@ -43,7 +47,7 @@ public sealed class ProcessTests
     }
 
     [Fact]
-    public async Task A_port_in_use_is_a_clear_error()
+    public void A_port_in_use_is_a_clear_error()
     {
         var busy = new System.Net.Sockets.TcpListener(System.Net.IPAddress.Loopback, 0);
         busy.Start();
@@ -51,8 +55,8 @@ public sealed class ProcessTests
         {
             var port = ((System.Net.IPEndPoint)busy.LocalEndpoint).Port;
             using var process = StartAdapter($"-a 127.0.0.1:{port} --no-register");
+            // The wait includes the end of the output, so the message is complete.
             Assert.True(process.WaitForExit(20000));
-            await Task.Delay(100);
             Assert.Equal(AdapterCommandLine.BindError, process.ExitCode);
             Assert.Contains($"Cannot listen on 127.0.0.1:{port}", process.Output());
         }

@@ -1,9 +1,12 @@
 using MMI.Hosting.Tests.Support;
+using MMI.Tests;
 
 namespace MMI.Hosting.Tests.Hosting;
 
 public sealed class RegistrationTests
 {
+    private static readonly TimeSpan Patience = TimeSpan.FromSeconds(20);
+
     [Fact]
     public async Task Two_adapters_register_with_their_own_ids_and_unregister_on_stop()
     {
@@ -11,7 +14,7 @@ public sealed class RegistrationTests
         await using var first = RunningAdapter.Start(FixturePackages.CreateRoot(FixturePackages.Scripted), o => o with { RegisterAddress = register.Address });
         await using var second = RunningAdapter.Start(FixturePackages.CreateRoot(FixturePackages.Scripted), o => o with { RegisterAddress = register.Address });
 
-        Assert.True(await register.WaitForAsync(r => r.Adapters.Count == 2));
+        await Eventually.HoldsAsync(() => register.Adapters.Count == 2, Patience, "both adapters are registered");
         Assert.NotEqual(first.Host.Description.ID, second.Host.Description.ID);
         Assert.Equal(first.Host.Address.Port, register.Adapters[first.Host.Description.ID].Addresses[0].Port);
 
@@ -23,26 +26,21 @@ public sealed class RegistrationTests
     [Fact]
     public async Task The_adapter_waits_for_a_late_register_and_registers_again_after_a_restart()
     {
-        var port = FreePort();
+        // The register's port is held, not listening, until the register starts: the adapter's connects are refused.
+        using var late = new ReservedPort();
         await using var adapter = RunningAdapter.Start(FixturePackages.CreateRoot(FixturePackages.Scripted),
-            o => o with { RegisterAddress = new MMIStandard.MIPAddress("127.0.0.1", port), RegisterCheckInterval = TimeSpan.FromMilliseconds(200) });
-        await Task.Delay(600);
+            o => o with { RegisterAddress = new MMIStandard.MIPAddress("127.0.0.1", late.Port), RegisterCheckInterval = TimeSpan.FromMilliseconds(200) });
+        await Eventually.HoldsAsync(() => adapter.Host.FailedRegistrationAttempts >= 2, Patience, "the adapter tried the absent register and tries again");
         Assert.False(adapter.Host.IsRegistered);
 
-        var register = FakeRegister.Start(port);
-        Assert.True(await register.WaitForAsync(r => r.Adapters.ContainsKey(adapter.Host.Description.ID)), "never registered with the late register");
+        var register = FakeRegister.Start(late.HandOver());
+        await Eventually.HoldsAsync(() => register.Adapters.ContainsKey(adapter.Host.Description.ID), Patience, "the adapter registers with the late register");
         await register.DisposeAsync();
 
-        await using var restarted = FakeRegister.Start(port);
-        Assert.True(await restarted.WaitForAsync(r => r.Adapters.ContainsKey(adapter.Host.Description.ID)), "did not register again after the restart");
+        await using var restarted = FakeRegister.Start(late.Port);
+        await Eventually.HoldsAsync(() => restarted.Adapters.ContainsKey(adapter.Host.Description.ID), Patience, "the adapter registers again after the restart");
         // The register records the call before the adapter has its answer and counts it, so wait for the count too.
-        var deadline = DateTime.UtcNow.AddSeconds(10);
-        while (adapter.Host.Registrations < 2 && DateTime.UtcNow < deadline)
-        {
-            await Task.Delay(20);
-        }
-
-        Assert.True(adapter.Host.Registrations >= 2, $"registrations: {adapter.Host.Registrations}");
+        await Eventually.HoldsAsync(() => adapter.Host.Registrations >= 2, Patience, () => $"the adapter counts two registrations (so far {adapter.Host.Registrations})");
     }
 
     [Fact]
@@ -51,8 +49,13 @@ public sealed class RegistrationTests
         await using var register = FakeRegister.Start();
         await using var adapter = RunningAdapter.Start(FixturePackages.CreateRoot(FixturePackages.Scripted),
             o => o with { RegisterAddress = register.Address, Register = false });
-        await Task.Delay(500);
-        Assert.Empty(register.Adapters);
+
+        // Decided at start: no registration is kept, so nothing will ever register this adapter. An adapter started
+        // after it that does register shows the register at work.
+        Assert.False(adapter.Host.KeepsRegistration);
+        await using var registering = RunningAdapter.Start(FixturePackages.CreateRoot(FixturePackages.Scripted), o => o with { RegisterAddress = register.Address });
+        await Eventually.HoldsAsync(() => register.Adapters.ContainsKey(registering.Host.Description.ID), Patience, "the other adapter registers");
+        Assert.Equal([registering.Host.Description.ID], register.Adapters.Keys);
     }
 
     [Fact]
@@ -60,14 +63,5 @@ public sealed class RegistrationTests
     {
         await using var first = RunningAdapter.StartWith(FixturePackages.Scripted);
         Assert.Throws<System.Net.Sockets.SocketException>(() => MMIHosting.Adapter.AdapterHost.Start(new MMIHosting.Adapter.AdapterOptions { Address = first.Host.Address }));
-    }
-
-    internal static int FreePort()
-    {
-        var listener = new System.Net.Sockets.TcpListener(System.Net.IPAddress.Loopback, 0);
-        listener.Start();
-        var port = ((System.Net.IPEndPoint)listener.LocalEndpoint).Port;
-        listener.Stop();
-        return port;
     }
 }

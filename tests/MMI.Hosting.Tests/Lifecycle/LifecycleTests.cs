@@ -60,7 +60,7 @@ public sealed class LifecycleTests
         }
 
         await Eventually.HoldsAsync(() => adapter.Host.Sessions.SceneCount == 0, Patience, "every session is closed");
-        await Eventually.HoldsAsync(() => mmu.InstanceCount == 0, Patience, $"every MMU instance is released (still held: {mmu.InstanceCount})");
+        await Eventually.HoldsAsync(() => mmu.InstanceCount == 0, Patience, () => $"every MMU instance is released (still held: {mmu.InstanceCount})");
     }
 
     [Fact]
@@ -170,17 +170,6 @@ public sealed class LifecycleTests
         catch (Thrift.TApplicationException)
         {
             // The close came first: the session is unknown by then, which is the right answer.
-        }
-    }
-
-    private sealed class TempFile : IDisposable
-    {
-        public string Path { get; } = System.IO.Path.Combine(System.IO.Path.GetTempPath(), "mmi-lifecycle-" + Guid.NewGuid().ToString("N"));
-
-        public void Dispose()
-        {
-            File.Delete(Path);
-            File.Delete(Path + ".started");
         }
     }
 }

@@ -1,5 +1,6 @@
 using System.Runtime.CompilerServices;
 using MMI.Hosting.Tests.Support;
+using MMI.Tests;
 using MMIHosting.Loading;
 using MMIStandard;
 
@@ -129,11 +130,7 @@ public sealed class CatalogTests
         var client = await adapter.ConnectAsync();
         Assert.Empty(await client.GetLoadableMMUs());
         root.AddPackage(FixturePackages.Scripted);
-        var deadline = DateTime.UtcNow.AddSeconds(15);
-        while ((await client.GetLoadableMMUs()).Count == 0 && DateTime.UtcNow < deadline)
-        {
-            await Task.Delay(100);
-        }
+        await Eventually.HoldsAsync(async () => (await client.GetLoadableMMUs()).Count > 0, TimeSpan.FromSeconds(20), "the adapter offers the new package");
 
         Assert.Equal([FixturePackages.ScriptedId], (await client.GetLoadableMMUs()).Select(d => d.ID));
     }
@@ -163,21 +160,18 @@ public sealed class CatalogTests
 
         await client.CloseSession("old:avatar");
         Assert.True(old.IsUnloaded);
-        Assert.True(await IsCollectedAsync(old.ContextReference), "the old load context was not collected");
+        var context = old.ContextReference;
+        await Eventually.HoldsAsync(() => IsCollected(context), TimeSpan.FromSeconds(20), "the old load context is collected");
         Assert.True(replacement.ContextReference.IsAlive);
         Assert.Equal("0", (await client.ExecuteFunction("describe", [], id, "new:avatar"))["step"]);
     }
 
+    /// <summary>Collects garbage, then tells whether the object is gone (unloading a context can take a few collections).</summary>
     [MethodImpl(MethodImplOptions.NoInlining)]
-    private static async Task<bool> IsCollectedAsync(WeakReference reference)
+    private static bool IsCollected(WeakReference reference)
     {
-        for (var i = 0; i < 50 && reference.IsAlive; i++)
-        {
-            GC.Collect();
-            GC.WaitForPendingFinalizers();
-            await Task.Delay(20);
-        }
-
+        GC.Collect();
+        GC.WaitForPendingFinalizers();
         return !reference.IsAlive;
     }
 }

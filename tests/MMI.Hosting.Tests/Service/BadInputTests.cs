@@ -1,5 +1,6 @@
 using System.Net.Sockets;
 using MMI.Hosting.Tests.Support;
+using MMI.Tests;
 using MMIStandard;
 using Thrift;
 
@@ -9,6 +10,7 @@ namespace MMI.Hosting.Tests.Service;
 public sealed class BadInputTests : IAsyncLifetime
 {
     private const string Session = "scene-1:avatar-1";
+    private static readonly TimeSpan Patience = TimeSpan.FromSeconds(20);
     private RunningAdapter _adapter = null!;
     private MMIAdapter.Client _client = null!;
     private static string Mmu => FixturePackages.ScriptedId;
@@ -116,21 +118,23 @@ public sealed class BadInputTests : IAsyncLifetime
     [Fact]
     public async Task An_mmu_over_its_budget_is_answered_in_time_and_refused_until_it_returns()
     {
+        using var release = new TempFile();
         await Sessions.OpenAsync(_client, Session, Mmu);
         var state = Postures.State();
-        await _client.AssignInstruction(Postures.Instruction("i-1", ("SleepMs", "1500")), state, Mmu, Session);
+        await _client.AssignInstruction(Postures.Instruction("i-1", ("WaitForFile", release.Path)), state, Mmu, Session);
 
-        var watch = System.Diagnostics.Stopwatch.StartNew();
+        // The MMU cannot return from DoStep before the test releases it: this answer was given within the budget, not after the MMU.
         var late = await _client.DoStep(0.1, state, Mmu, Session);
-        Assert.True(watch.Elapsed < TimeSpan.FromMilliseconds(1200), $"answered after {watch.Elapsed}");
         Assert.Contains("did not return from DoStep within its budget of 300 ms", late.LogData[0]);
         Assert.Equal(state.Current.PostureData, late.Posture.PostureData);
+        await Eventually.HoldsAsync(() => release.Reached, Patience, "the step reached the MMU");
 
         var busy = await _client.ExecuteFunction("echo", [], Mmu, Session).ContinueWith(t => t.Exception?.InnerException);
         Assert.True(Assert.IsType<TApplicationException>(busy).Message.Contains("still running DoStep", StringComparison.Ordinal), busy.Message);
 
-        await Task.Delay(1500);
-        Assert.Equal(new Dictionary<string, string> { ["x"] = "1" }, await _client.ExecuteFunction("echo", new() { ["x"] = "1" }, Mmu, Session));
+        release.Release();
+        await Eventually.HoldsAsync(async () => (await _client.ExecuteFunction("echo", new() { ["x"] = "1" }, Mmu, Session)) is { Count: 1 } echo && echo["x"] == "1",
+            Patience, "the MMU, back from DoStep, is served again");
     }
 
     [Fact]
@@ -138,27 +142,52 @@ public sealed class BadInputTests : IAsyncLifetime
     {
         // Each overrunning MMU keeps a pool thread; with only the core count of threads the healthy call would queue
         // behind them until the pool grows (about half a second per thread).
+        // The healthy DoStep has the same 300 ms budget, so a call that queued for a thread would be answered without
+        // the MMU's result. It is answered with it while the six overrunning MMUs demonstrably still hold their threads.
         const int stuck = 6;
+        var releases = Enumerable.Range(0, stuck).Select(_ => new TempFile()).ToArray();
         var clients = new List<(MMIAdapter.Client Client, string Session)>();
-        for (var i = 0; i < stuck; i++)
+        try
         {
-            var client = await _adapter.ConnectAsync();
-            var session = $"stuck-{i}:a";
-            await Sessions.OpenAsync(client, session, Mmu);
-            await client.AssignInstruction(Postures.Instruction($"s-{i}", ("SleepMs", "3000")), Postures.State("a"), Mmu, session);
-            clients.Add((client, session));
+            for (var i = 0; i < stuck; i++)
+            {
+                var client = await _adapter.ConnectAsync();
+                var session = $"stuck-{i}:a";
+                await Sessions.OpenAsync(client, session, Mmu);
+                await client.AssignInstruction(Postures.Instruction($"s-{i}", ("WaitForFile", releases[i].Path)), Postures.State("a"), Mmu, session);
+                clients.Add((client, session));
+            }
+
+            await Sessions.OpenAsync(_client, Session, Mmu);
+            await _client.AssignInstruction(Postures.Instruction("healthy", ("Steps", "10")), Postures.State(), Mmu, Session);
+            var overruns = clients.Select(c => c.Client.DoStep(0.1, Postures.State("a"), Mmu, c.Session)).ToArray();
+            await Eventually.HoldsAsync(() => releases.All(r => r.Reached), Patience, "every overrunning MMU is inside DoStep");
+
+            var result = await _client.DoStep(0.1, Postures.State(), Mmu, Session);
+
+            Assert.Equal(1, result.Posture.PostureData[0]);
+            Assert.DoesNotContain(result.LogData, l => l.Contains("did not return", StringComparison.Ordinal));
+            Assert.All(await Task.WhenAll(overruns), r => Assert.Contains("did not return", r.LogData[0]));
+        }
+        finally
+        {
+            foreach (var release in releases)
+            {
+                release.Release();
+            }
         }
 
-        await Sessions.OpenAsync(_client, Session, Mmu);
-        await _client.AssignInstruction(Postures.Instruction("healthy", ("Steps", "10")), Postures.State(), Mmu, Session);
-        var overruns = clients.Select(c => c.Client.DoStep(0.1, Postures.State("a"), Mmu, c.Session)).ToArray();
-        await Task.Delay(100);
-        var watch = System.Diagnostics.Stopwatch.StartNew();
-        var result = await _client.DoStep(0.1, Postures.State(), Mmu, Session);
-        var healthy = watch.Elapsed;
-        Assert.All(await Task.WhenAll(overruns), r => Assert.Contains("did not return", r.LogData[0]));
-        Assert.Equal(1, result.Posture.PostureData[0]);
-        Assert.True(healthy < TimeSpan.FromMilliseconds(700), $"the healthy DoStep took {healthy.TotalMilliseconds:0} ms");
+        // Each overrunning MMU has returned once its session is served again; only then are the files removed.
+        foreach (var (client, session) in clients)
+        {
+            await Eventually.HoldsAsync(async () => (await client.ExecuteFunction("echo", new() { ["x"] = "1" }, Mmu, session)).ContainsKey("x"),
+                Patience, $"the MMU of {session} is back from DoStep");
+        }
+
+        foreach (var release in releases)
+        {
+            release.Dispose();
+        }
     }
 
     [Fact]

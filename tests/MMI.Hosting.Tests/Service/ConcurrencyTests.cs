@@ -1,4 +1,5 @@
 using MMI.Hosting.Tests.Support;
+using MMI.Tests;
 
 namespace MMI.Hosting.Tests.Service;
 
@@ -45,14 +46,10 @@ public sealed class ConcurrencyTests
         await Sessions.OpenAsync(client, "idle:avatar", FixturePackages.ScriptedId);
         var mmu = adapter.Host.Catalog.FindById(FixturePackages.ScriptedId)!;
         Assert.Equal(1, mmu.InstanceCount);
-        var deadline = DateTime.UtcNow.AddSeconds(10);
-        while (adapter.Host.Sessions.SceneCount > 0 && DateTime.UtcNow < deadline)
-        {
-            await Task.Delay(50);
-        }
 
-        Assert.Equal(0, adapter.Host.Sessions.SceneCount);
-        Assert.Equal(0, mmu.InstanceCount);
+        // The sweep removes the scene first and then disposes its MMU instances, so each has its own wait.
+        await Eventually.HoldsAsync(() => adapter.Host.Sessions.SceneCount == 0, TimeSpan.FromSeconds(20), "the idle scene is closed");
+        await Eventually.HoldsAsync(() => mmu.InstanceCount == 0, TimeSpan.FromSeconds(20), "the idle scene's MMU instance is released");
         Assert.False((await client.PushScene(new MMIStandard.MSceneUpdate(), "idle:avatar")).Successful);
     }
 }

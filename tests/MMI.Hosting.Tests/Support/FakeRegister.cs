@@ -25,18 +25,8 @@ internal sealed class FakeRegister : MMIRegisterService.IAsync, IAsyncDisposable
 
     public MIPAddress Address => new("127.0.0.1", Port);
 
+    /// <summary>Starts a register on a port the system chooses, or on <paramref name="port"/> (a restart, or a port the test held).</summary>
     public static FakeRegister Start(int port = 0) => new(port);
-
-    public async Task<bool> WaitForAsync(Func<FakeRegister, bool> condition, TimeSpan? timeout = null)
-    {
-        var deadline = DateTime.UtcNow + (timeout ?? TimeSpan.FromSeconds(20));
-        while (!condition(this) && DateTime.UtcNow < deadline)
-        {
-            await Task.Delay(50);
-        }
-
-        return condition(this);
-    }
 
     public Task<List<MAdapterDescription>> GetRegisteredAdapters(string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(Adapters.Values.ToList());
 
