@@ -27,6 +27,7 @@ internal sealed class ChildSupervisor : IAsyncDisposable
     private StreamWriter? _log;
     private Task? _loop;
     private int _consecutiveFailures;
+    private int? _lastExitCode;
 
     public ChildSupervisor(ExecutableEntry entry, EnvironmentLayout environment, MIPAddress register, PortAllocator ports, SupervisionPolicy policy, ILogger logger)
     {
@@ -49,6 +50,21 @@ internal sealed class ChildSupervisor : IAsyncDisposable
     public string Host => _register.Address;
 
     public int Restarts { get; private set; }
+
+    /// <summary>
+    /// Exit code of the child's last process that ended, null while none has: the child's own code, or 128 + the signal
+    /// number on Unix when a signal ended it (137 when <see cref="StopAsync"/> had to kill it after SIGTERM).
+    /// </summary>
+    public int? LastExitCode
+    {
+        get
+        {
+            lock (_lock)
+            {
+                return _lastExitCode;
+            }
+        }
+    }
 
     public int? ProcessId
     {
@@ -114,6 +130,7 @@ internal sealed class ChildSupervisor : IAsyncDisposable
             }
 
             var exitCode = process.ExitCode;
+            RecordExit(exitCode);
             ForgetProcess(process);
             CloseLog($"exited with code {exitCode}");
             if (token.IsCancellationRequested)
@@ -283,6 +300,14 @@ internal sealed class ChildSupervisor : IAsyncDisposable
         }
     }
 
+    private void RecordExit(int exitCode)
+    {
+        lock (_lock)
+        {
+            _lastExitCode = exitCode;
+        }
+    }
+
     private void SetState(ChildState state)
     {
         State = state;
@@ -327,6 +352,15 @@ internal sealed class ChildSupervisor : IAsyncDisposable
 
         if (process != null)
         {
+            try
+            {
+                RecordExit(process.ExitCode);
+            }
+            catch (InvalidOperationException)
+            {
+                // The supervision loop saw it exit first and recorded the code before disposing it.
+            }
+
             ForgetProcess(process);
         }
 

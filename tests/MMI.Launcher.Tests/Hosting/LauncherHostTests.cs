@@ -1,4 +1,5 @@
 using MMI.Launcher.Tests.Supervision;
+using MMI.Tests;
 using MMILauncher.Hosting;
 using MMILauncher.Supervision;
 using MMICSharp.Clients;
@@ -22,49 +23,24 @@ public sealed class LauncherHostTests
         Supervision = new SupervisionPolicy { FirstRestartDelay = TimeSpan.FromMilliseconds(200), StopTimeout = TimeSpan.FromSeconds(5) },
     };
 
-    private static async Task<T> EventuallyAsync<T>(Func<Task<T>> probe, Func<T, bool> done, TimeSpan timeout, string what)
-    {
-        var deadline = DateTime.UtcNow + timeout;
-        while (true)
-        {
-            try
-            {
-                var value = await probe();
-                if (done(value))
-                {
-                    return value;
-                }
-            }
-            catch (MmiConnectionException) when (DateTime.UtcNow < deadline)
-            {
-            }
-
-            if (DateTime.UtcNow > deadline)
-            {
-                throw new TimeoutException($"{what} did not happen within {timeout.TotalSeconds} s");
-            }
-
-            await Task.Delay(100);
-        }
-    }
-
     [Fact]
     public async Task The_bundled_adapter_starts_registers_and_offers_nodandshake_and_a_sigkill_restarts_it()
     {
         using var environment = new TestEnvironment();
         await using var host = LauncherHost.Start(Options(environment, 23100), NullLoggerFactory.Instance);
         await using var register = new MMIRegisterServiceClient(host.RegisterAddress);
-        var mmus = await EventuallyAsync(() => register.GetAvailableMMUs(""), m => m.Keys.Any(d => d.ID == NodAndShakeId), TimeSpan.FromSeconds(40), "NodAndShake available");
+        var mmus = await Eventually.ValueAsync(async () => await register.GetAvailableMMUs("") is var m && m.Keys.Any(d => d.ID == NodAndShakeId) ? m : null,
+            TimeSpan.FromSeconds(40), "the register offers NodAndShake");
         var adapter = Assert.Single(host.Children);
         Assert.Equal($"127.0.0.1:{adapter.Port}", $"{mmus.Single(m => m.Key.ID == NodAndShakeId).Value[0].Address}:{adapter.Port}");
         var firstId = Assert.Single(await register.GetRegisteredAdapters("")).ID;
 
         var pid = adapter.ProcessId!.Value;
         System.Diagnostics.Process.GetProcessById(pid).Kill();
-        await EventuallyAsync(() => register.GetRegisteredAdapters(""), a => a.Any(x => x.ID != firstId), TimeSpan.FromSeconds(30), "re-registration");
+        await Eventually.HoldsAsync(async () => (await register.GetRegisteredAdapters("")).Any(x => x.ID != firstId), TimeSpan.FromSeconds(30), "the restarted adapter registers");
         Assert.Equal(1, adapter.Restarts);
         Assert.NotEqual(pid, adapter.ProcessId);
-        await EventuallyAsync(() => register.GetRegisteredAdapters(""), a => a.Count == 1, TimeSpan.FromSeconds(20), "the dead registration being removed");
+        await Eventually.HoldsAsync(async () => (await register.GetRegisteredAdapters("")).Count == 1, TimeSpan.FromSeconds(20), "the dead registration is removed");
     }
 
     [Fact]
@@ -73,7 +49,7 @@ public sealed class LauncherHostTests
         using var environment = new TestEnvironment();
         var host = LauncherHost.Start(Options(environment, 23300), NullLoggerFactory.Instance);
         var child = Assert.Single(host.Children);
-        await EventuallyAsync(() => Task.FromResult(child.ProcessId), p => p != null, TimeSpan.FromSeconds(20), "the adapter start");
+        await Eventually.HoldsAsync(() => child.ProcessId != null, TimeSpan.FromSeconds(20), "the adapter process starts");
         var pid = child.ProcessId!.Value;
         await host.DisposeAsync();
         Assert.False(ChildSupervisorTests.IsAlive(pid));
@@ -91,7 +67,8 @@ public sealed class LauncherHostTests
         Assert.Contains(host.Problems, p => p.Contains("Broken"));
         Assert.Equal(["CSharpAdapter"], host.Children.Select(c => c.Entry.Name));
         await using var collector = new StatusCollector(host.RegisterAddress);
-        var snapshot = await EventuallyAsync(() => host.SnapshotAsync(collector), s => s.Executables.Any(e => e.State == "registered"), TimeSpan.FromSeconds(40), "registration");
+        var snapshot = await Eventually.ValueAsync(async () => await host.SnapshotAsync(collector) is var s && s.Executables.Any(e => e.State == "registered") ? s : null,
+            TimeSpan.FromSeconds(40), "the adapter shows as registered");
         Assert.Contains(snapshot.Problems, p => p.Contains("Broken"));
     }
 }

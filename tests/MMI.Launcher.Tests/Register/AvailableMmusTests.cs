@@ -1,5 +1,4 @@
 using MMI.Tests;
-using System.Diagnostics;
 using MMI.Launcher.Tests.Register.Support;
 using MMICSharp.Common.Communication;
 using MMIStandard;
@@ -51,9 +50,9 @@ public class AvailableMmusTests
     public async Task An_unreachable_adapter_contributes_nothing_and_is_logged()
     {
         await using var live = Peers.Adapter(Peers.Mmu("nod", "NodAndShake"));
-        var dead = Peers.Dead();
+        using var dead = Peers.Dead();
         await using var register = TestRegister.Start();
-        await register.Client.RegisterAdapter(Peers.AdapterDescription("dead", dead));
+        await register.Client.RegisterAdapter(Peers.AdapterDescription("dead", dead.Address));
         await register.Client.RegisterAdapter(Peers.AdapterDescription("live", live.Address));
 
         var mmus = await register.Client.GetAvailableMMUs(string.Empty);
@@ -75,11 +74,14 @@ public class AvailableMmusTests
         await register.Client.RegisterAdapter(Peers.AdapterDescription("hanging", hanging.Address));
         await register.Client.RegisterAdapter(Peers.AdapterDescription("live", live.Address));
 
-        var watch = Stopwatch.StartNew();
         var mmus = await register.Client.GetAvailableMMUs(string.Empty);
 
+        // Answered at all, so before the test client's 10 s call timeout; and the register says which limit cut the
+        // hanging adapter off: its 1.5 s per-adapter limit, not its 5 s call timeout.
         Assert.Equal("nod", Assert.Single(mmus).Key.ID);
-        Assert.InRange(watch.Elapsed, TimeSpan.FromSeconds(1), TimeSpan.FromSeconds(8)); // cut off by the 1.5 s limit, not the 10 s call timeout of the test client
+        Assert.Contains(register.Log.Lines, l => l.Level == Microsoft.Extensions.Logging.LogLevel.Warning &&
+                                                   l.Message.Contains($"Adapter hanging at 127.0.0.1:{hanging.Address.Port} did not list its MMUs (no answer within 1500 ms)",
+                                                       StringComparison.Ordinal));
         Assert.Equal(1, hanging.Handler.MmuCalls);
     }
 

@@ -112,10 +112,10 @@ public class LivenessTests
     public async Task The_snapshot_shows_last_seen_and_consecutive_failures()
     {
         await using var live = Peers.Adapter();
-        var dead = Peers.Dead();
+        using var dead = Peers.Dead();
         await using var register = TestRegister.Start(TestRegister.FastLiveness with { MaxConsecutiveFailures = 1000 });
         await register.Client.RegisterAdapter(Peers.AdapterDescription("live", live.Address));
-        await register.Client.RegisterAdapter(Peers.AdapterDescription("dead", dead));
+        await register.Client.RegisterAdapter(Peers.AdapterDescription("dead", dead.Address));
 
         await Eventually.HoldsAsync(() => register.Server.Snapshot().Adapters.Single(a => a.Id == "dead").ConsecutiveFailures >= 3, Deadline,
             "the dead adapter's failures are counted");
@@ -134,13 +134,13 @@ public class LivenessTests
     [Fact]
     public async Task Registering_again_resets_the_failure_count()
     {
-        var dead = Peers.Dead();
+        using var dead = Peers.Dead();
         await using var register = TestRegister.Start(TestRegister.FastLiveness with { MaxConsecutiveFailures = 1000 });
-        await register.Client.RegisterAdapter(Peers.AdapterDescription("dead", dead));
+        await register.Client.RegisterAdapter(Peers.AdapterDescription("dead", dead.Address));
         await Eventually.HoldsAsync(() => register.Server.Snapshot().Adapters.Single().ConsecutiveFailures >= 3, Deadline, "failures are counted");
         await register.Server.Liveness.StopAsync();
 
-        await register.Client.RegisterAdapter(Peers.AdapterDescription("dead", dead));
+        await register.Client.RegisterAdapter(Peers.AdapterDescription("dead", dead.Address));
 
         Assert.Equal(0, register.Server.Snapshot().Adapters.Single().ConsecutiveFailures);
     }

@@ -1,3 +1,4 @@
+using MMI.Tests;
 using MMILauncher.Environment;
 using MMILauncher.Supervision;
 using Microsoft.Extensions.Logging.Abstractions;
@@ -32,27 +33,18 @@ public sealed class ChildSupervisorTests : IDisposable
         return new ChildSupervisor(entry, _environment, new MIPAddress("127.0.0.1", 9009), new PortAllocator(System.Net.IPAddress.Loopback, 20000, 20999), policy ?? Fast, NullLogger.Instance);
     }
 
-    private static async Task<bool> WaitAsync(Func<bool> condition, int seconds = 20)
-    {
-        var deadline = DateTime.UtcNow.AddSeconds(seconds);
-        while (!condition() && DateTime.UtcNow < deadline)
-        {
-            await Task.Delay(25);
-        }
-
-        return condition();
-    }
+    private static readonly TimeSpan Patience = TimeSpan.FromSeconds(20);
 
     [Fact]
     public async Task A_child_gets_mosims_arguments_and_its_output_goes_to_its_log()
     {
         await using var child = Supervise("Echo", "echo \"args: $@\"\nexec sleep 30\n");
         child.Start();
-        Assert.True(await WaitAsync(() => child.Tail.Count > 0));
+        await Eventually.HoldsAsync(() => child.Tail.Count > 0, Patience, "the child writes a line");
         Assert.Equal(ChildState.Running, child.State);
         Assert.Equal($"args: -a 127.0.0.1:{child.Port} -r 127.0.0.1:9009 -m {_environment.Mmus}", child.Tail[0]);
         Assert.InRange(child.Port, 20000, 20999);
-        Assert.True(await WaitAsync(() => File.Exists(child.LogFile) && ReadShared(child.LogFile).Contains("args: -a")));
+        await Eventually.HoldsAsync(() => File.Exists(child.LogFile) && ReadShared(child.LogFile).Contains("args: -a"), Patience, "the line reaches the child's log");
     }
 
     [Fact]
@@ -60,7 +52,7 @@ public sealed class ChildSupervisorTests : IDisposable
     {
         await using var child = Supervise("Crash", "echo \"crash number $$\"\nexit 3\n");
         child.Start();
-        Assert.True(await WaitAsync(() => child.State == ChildState.CrashLoop), $"state {child.State}");
+        await Eventually.HoldsAsync(() => child.State == ChildState.CrashLoop, Patience, () => $"the child is in a crash loop (state {child.State})");
         Assert.Equal(Fast.CrashLoopLimit - 1, child.Restarts);
         Assert.Contains("exited 4 times", child.Problem);
         Assert.Contains("last exit code 3", child.Problem);
@@ -71,20 +63,21 @@ public sealed class ChildSupervisorTests : IDisposable
     [Fact]
     public async Task Stop_sends_sigterm_and_kills_a_child_that_ignores_it()
     {
-        await using var polite = Supervise("Polite", "trap 'echo got TERM; exit 0' TERM\necho ready\nwhile true; do sleep 0.05; done\n");
+        // The polite child gets a stop timeout it never needs, so only a kill after a missed SIGTERM could change its exit code.
+        await using var polite = Supervise("Polite", "trap 'echo got TERM; exit 0' TERM\necho ready\nwhile true; do sleep 0.05; done\n", Fast with { StopTimeout = TimeSpan.FromMinutes(1) });
         await using var stubborn = Supervise("Stubborn", "trap '' TERM\necho ready\nwhile true; do sleep 0.05; done\n");
         polite.Start();
         stubborn.Start();
-        Assert.True(await WaitAsync(() => polite.Tail.Contains("ready") && stubborn.Tail.Contains("ready")));
+        await Eventually.HoldsAsync(() => polite.Tail.Contains("ready") && stubborn.Tail.Contains("ready"), Patience, "both children are ready");
         var politePid = polite.ProcessId!.Value;
         var stubbornPid = stubborn.ProcessId!.Value;
 
-        var watch = System.Diagnostics.Stopwatch.StartNew();
         await polite.StopAsync();
-        Assert.True(watch.Elapsed < Fast.StopTimeout, "the polite child was killed instead of stopping");
-        Assert.True(await WaitAsync(() => polite.Tail.Contains("got TERM"), 5));
+        Assert.Equal(0, polite.LastExitCode); // its TERM trap's exit code: it stopped, it was not killed
+        await Eventually.HoldsAsync(() => polite.Tail.Contains("got TERM"), Patience, "the polite child's last words reach its tail");
         await stubborn.StopAsync();
         Assert.Equal(ChildState.Stopped, stubborn.State);
+        Assert.Equal(128 + 9, stubborn.LastExitCode); // SIGKILL after the stop timeout
         Assert.False(IsAlive(politePid));
         Assert.False(IsAlive(stubbornPid));
     }
@@ -100,7 +93,7 @@ public sealed class ChildSupervisorTests : IDisposable
         await using var child = new ChildSupervisor(ExecutableEntry.Read(folder, ExecutableKind.Service), _environment, new MIPAddress("127.0.0.1", 9009),
             new PortAllocator(System.Net.IPAddress.Loopback, 21000, 21100), Fast, NullLogger.Instance);
         child.Start();
-        Assert.True(await WaitAsync(() => child.State == ChildState.Failed));
+        await Eventually.HoldsAsync(() => child.State == ChildState.Failed, Patience, () => $"the child failed (state {child.State})");
         Assert.Contains("/no/such/python", child.Problem);
         Assert.Equal(0, child.Restarts);
     }
@@ -159,7 +152,7 @@ public sealed class ChildSupervisorRestartTests : IDisposable
             new PortAllocator(System.Net.IPAddress.Loopback, 21000, 21999), policy, NullLogger.Instance))
         {
             child.Start();
-            await MMI.Tests.Eventually.HoldsAsync(() => child.Restarts >= restarts, TimeSpan.FromSeconds(120), $"the child was restarted {restarts} times");
+            await Eventually.HoldsAsync(() => child.Restarts >= restarts, TimeSpan.FromSeconds(120), $"the child was restarted {restarts} times");
             await child.StopAsync();
         }
 

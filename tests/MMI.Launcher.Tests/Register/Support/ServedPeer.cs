@@ -1,6 +1,4 @@
-using System.Net;
-using System.Net.Sockets;
-using MMICSharp.Common.Communication;
+using MMI.Tests;
 using MMIHosting.Server;
 using MMIStandard;
 using Thrift.Processor;
@@ -49,15 +47,8 @@ internal static class Peers
     public static ServedPeer<FakeService> Service() =>
         ServedPeer<FakeService>.Start(new FakeService(), h => new MMIServiceBase.AsyncProcessor(h));
 
-    /// <summary>An address nobody listens on (a port just released), so connecting is refused at once.</summary>
-    public static MIPAddress Dead()
-    {
-        var listener = new TcpListener(IPAddress.Loopback, 0);
-        listener.Start();
-        var port = ((IPEndPoint)listener.LocalEndpoint).Port;
-        listener.Stop();
-        return new MIPAddress("127.0.0.1", port);
-    }
+    /// <summary>An address nobody listens on while the test holds it, so connecting is refused at once.</summary>
+    public static DeadPeer Dead() => new();
 
     public static MAdapterDescription AdapterDescription(string id, MIPAddress address, string name = "Fake adapter") =>
         new(name, id, "C#", [new MIPAddress(address.Address, address.Port)]);
@@ -67,4 +58,16 @@ internal static class Peers
 
     public static MMUDescription Mmu(string id, string name, string version = "1.0") =>
         new(name, id, name + ".dll", "Pose/" + name, "C#", "tests", version);
+}
+
+/// <summary>An adapter or service that died: its port is held, not listening, so every connect to it is refused.</summary>
+internal sealed class DeadPeer : IDisposable
+{
+    private readonly ReservedPort _port = new();
+
+    public MIPAddress Address => new("127.0.0.1", _port.Port);
+
+    public int Port => _port.Port;
+
+    public void Dispose() => _port.Dispose();
 }
