@@ -1,4 +1,5 @@
 using System.Diagnostics;
+using MMI.Tests;
 using MMICoSimulation.Running;
 
 namespace CoSimulation.Tests.Running;
@@ -23,39 +24,32 @@ public sealed class AdapterFailureTests(AdapterFailureFixture environment, Xunit
             }
         });
 
-        var watch = Stopwatch.StartNew();
-        var result = await ScenarioRunner.RunAsync(Samples.Load("shake"), environment.Register, new RunOptions { CallTimeout = TimeSpan.FromSeconds(5) }, progress);
+        // Bounded only so that a run that hangs fails the test instead of stopping the test run.
+        var result = await ScenarioRunner.RunAsync(Samples.Load("shake"), environment.Register, new RunOptions { CallTimeout = TimeSpan.FromSeconds(5) }, progress)
+            .WaitAsync(TimeSpan.FromMinutes(2));
         output.WriteLine(result.Error);
         Assert.Equal(10, killedAt);
         Assert.False(result.Succeeded);
         Assert.NotNull(result.Error);
-        Assert.StartsWith("instruction shake-1 (MMU mmi.net:NodAndShake/1.0 at 127.0.0.1:24300) failed at frame 11: DoStep:", result.Error);
+        // The run noticed the dead adapter from its connection (refused or broken), not by waiting out the 5 s call timeout.
+        Assert.StartsWith("instruction shake-1 (MMU mmi.net:NodAndShake/1.0 at 127.0.0.1:24300) failed at frame 11: DoStep: connection failed:", result.Error);
+        Assert.DoesNotContain("CallTimeout", result.Error, StringComparison.Ordinal);
         // Everything up to the failure is kept: the initial posture, ten good frames and the failing frame.
         var recording = Assert.Single(result.Recordings);
         Assert.Equal(12, recording.Frames.Count);
         Assert.Equal(11, result.Frames);
         Assert.Equal(["start", "ready"], recording.Events.Select(e => e.Type));
-        Assert.True(watch.Elapsed < TimeSpan.FromSeconds(20), $"the run took {watch.Elapsed.TotalSeconds:0.0} s to fail");
 
-        // The launcher restarts the adapter; a new run works again.
+        // The launcher restarts the adapter; a new run works again (once the register no longer lists the dead
+        // adapter's registration, which its liveness check removes).
         await environment.WaitForMmusAsync(TimeSpan.FromSeconds(30));
-        var again = await RetryUntilSucceededAsync();
-        Assert.True(again.Succeeded, again.Error);
+        await Eventually.HoldsAsync(() => SucceedsAsync("nod"), TimeSpan.FromSeconds(30), "a new run succeeds");
     }
 
-    private async Task<RunResult> RetryUntilSucceededAsync()
+    /// <summary>Runs a sample; a failed run throws with its error, which <see cref="Eventually"/> reports if it never succeeds.</summary>
+    private async Task<bool> SucceedsAsync(string sample)
     {
-        var deadline = DateTime.UtcNow + TimeSpan.FromSeconds(30);
-        while (true)
-        {
-            var result = await ScenarioRunner.RunAsync(Samples.Load("nod"), environment.Register);
-            if (result.Succeeded || DateTime.UtcNow > deadline)
-            {
-                return result;
-            }
-
-            // The register may still list the dead adapter's registration for a moment.
-            await Task.Delay(200);
-        }
+        var result = await ScenarioRunner.RunAsync(Samples.Load(sample), environment.Register);
+        return result.Succeeded ? true : throw new InvalidOperationException(result.Error);
     }
 }

@@ -39,32 +39,15 @@ public abstract class LauncherFixture : IAsyncLifetime
         await WaitForMmusAsync(TimeSpan.FromSeconds(60));
     }
 
-    /// <summary>Polls the register until both bundled MMUs are offered (the adapter needs a few seconds to register).</summary>
+    /// <summary>Waits until the register offers both bundled MMUs (the adapter needs a few seconds to register).</summary>
     public async Task WaitForMmusAsync(TimeSpan timeout)
     {
         await using var register = new MMIRegisterServiceClient(Host.RegisterAddress);
-        var deadline = DateTime.UtcNow + timeout;
-        while (true)
+        await Eventually.HoldsAsync(async () =>
         {
-            try
-            {
-                var ids = (await register.GetAvailableMMUs("")).Keys.Select(k => k.ID).ToHashSet();
-                if (ids.Contains("mmi.net:NodAndShake/1.0") && ids.Contains("mmi.net:BlendReach/1.0"))
-                {
-                    return;
-                }
-            }
-            catch (MmiConnectionException) when (DateTime.UtcNow < deadline)
-            {
-            }
-
-            if (DateTime.UtcNow > deadline)
-            {
-                throw new TimeoutException($"the bundled MMUs were not available within {timeout.TotalSeconds} s");
-            }
-
-            await Task.Delay(100);
-        }
+            var ids = (await register.GetAvailableMMUs("")).Keys.Select(k => k.ID).ToHashSet();
+            return ids.Contains("mmi.net:NodAndShake/1.0") && ids.Contains("mmi.net:BlendReach/1.0");
+        }, timeout, "the register offers both bundled MMUs");
     }
 
     public async Task DisposeAsync()

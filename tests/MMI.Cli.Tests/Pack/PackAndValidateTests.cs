@@ -258,16 +258,23 @@ public sealed class PackAndValidateTests : IDisposable
     }
 
     [Fact]
-    public void Validate_load_test_stops_waiting_for_a_hanging_MMU()
+    public async Task Validate_load_test_stops_waiting_for_a_hanging_MMU()
     {
         var package = Failing("HangingStep");
-        var watch = System.Diagnostics.Stopwatch.StartNew();
+        // The MMU's DoStep returns only once this file exists (and then writes <gate>.returned).
+        var gate = temp.Combine("step-gate");
+        Environment.SetEnvironmentVariable("MMI_FIXTURE_STEP_GATE", gate);
 
         var (exit, output) = Invoke(["validate", package, "--timeout", "1"]);
 
         Assert.Equal(1, exit);
         Assert.Contains("load test, DoStep: did not finish within 1 s", output);
-        Assert.True(watch.Elapsed < TimeSpan.FromSeconds(20), $"validate took {watch.Elapsed}");
+        // validate has answered while the MMU is still in DoStep: it stopped waiting instead of waiting for the MMU.
+        Assert.False(File.Exists(gate + ".returned"), "the MMU returned from DoStep before validate answered");
+
+        File.WriteAllText(gate, "");
+        await MMI.Tests.Eventually.HoldsAsync(() => File.Exists(gate + ".returned"), TimeSpan.FromSeconds(20), "the released MMU returns from DoStep");
+        Environment.SetEnvironmentVariable("MMI_FIXTURE_STEP_GATE", null);
     }
 
     [Fact]

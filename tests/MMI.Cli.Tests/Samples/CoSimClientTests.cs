@@ -60,17 +60,7 @@ public sealed class CoSimClientTests
     private static async Task WaitForNodAndShakeAsync(MIPAddress address, TimeSpan timeout)
     {
         await using var register = new MMIRegisterServiceClient(address);
-        var deadline = DateTime.UtcNow + timeout;
-        while (true)
-        {
-            var mmus = await register.GetAvailableMMUs("");
-            if (mmus.Keys.Any(d => d.ID == "mmi.net:NodAndShake/1.0"))
-            {
-                return;
-            }
-
-            Assert.True(DateTime.UtcNow < deadline, "NodAndShake was not offered in time.");
-            await Task.Delay(200);
-        }
+        await Eventually.HoldsAsync(async () => (await register.GetAvailableMMUs("")).Keys.Any(d => d.ID == "mmi.net:NodAndShake/1.0"), timeout,
+            "the register offers NodAndShake");
     }
 }
