@@ -1,8 +1,7 @@
 using System.Diagnostics;
 using System.Globalization;
-using System.Net;
-using System.Net.Sockets;
 using System.Text;
+using System.Text.RegularExpressions;
 using MMIHosting.Adapter;
 
 namespace AdapterBench;
@@ -15,6 +14,9 @@ internal static class Soak
 {
     private const int WindowSeconds = 10;
 
+    // The adapter's start line, "Adapter <id> serves <n> MMUs on <host>:<port>.", with the port it actually bound.
+    private static readonly Regex Serving = new(@"serves \d+ MMUs on [^\s:]+:(\d+)\.", RegexOptions.CultureInvariant);
+
     private readonly record struct Sample(double Second, long WorkingSet, long RssAnon);
 
     public static async Task<int> RunAsync(BenchSettings settings)
@@ -26,9 +28,10 @@ internal static class Soak
             return 2;
         }
 
-        var port = FreePort();
+        // Port 0: the adapter binds a free port itself and names it in its start line (an Information entry; the
+        // adapter logs little else at that level: a line per session and per connection that fails).
         var start = new ProcessStartInfo("dotnet") { UseShellExecute = false, RedirectStandardOutput = true, RedirectStandardError = true };
-        foreach (var argument in new[] { dll, "-a", $"127.0.0.1:{port}", "-m", settings.MmuRoot, "--no-register", "--log-level", "Warning" })
+        foreach (var argument in new[] { dll, "-a", "127.0.0.1:0", "-m", settings.MmuRoot, "--no-register", "--log-level", "Information" })
         {
             start.ArgumentList.Add(argument);
         }
@@ -37,13 +40,31 @@ internal static class Soak
         Console.WriteLine($"Adapter process: dotnet {string.Join(' ', start.ArgumentList)}");
         using var adapter = Process.Start(start) ?? throw new InvalidOperationException("dotnet did not start.");
         var log = new StringBuilder();
-        adapter.OutputDataReceived += (_, e) => { if (e.Data != null) { lock (log) { log.AppendLine(e.Data); } } };
+        var listening = new TaskCompletionSource<int>(TaskCreationOptions.RunContinuationsAsynchronously);
+        adapter.OutputDataReceived += (_, e) =>
+        {
+            if (e.Data == null)
+            {
+                listening.TrySetException(new InvalidOperationException("The adapter ended its output before it listened."));
+                return;
+            }
+
+            lock (log)
+            {
+                log.AppendLine(e.Data);
+            }
+
+            if (Serving.Match(e.Data) is { Success: true } serving)
+            {
+                listening.TrySetResult(int.Parse(serving.Groups[1].Value, CultureInfo.InvariantCulture));
+            }
+        };
         adapter.ErrorDataReceived += (_, e) => { if (e.Data != null) { lock (log) { log.AppendLine(e.Data); } } };
         adapter.BeginOutputReadLine();
         adapter.BeginErrorReadLine();
         try
         {
-            await WaitForPortAsync(port, adapter).ConfigureAwait(false);
+            var port = await listening.Task.WaitAsync(TimeSpan.FromSeconds(60)).ConfigureAwait(false);
             var clients = await Task.WhenAll(Enumerable.Range(0, settings.SoakClients).Select(i => ThriftDoStepClient.ConnectAdapterAsync(port, "soak", i))).ConfigureAwait(false);
             var warmup = TimeSpan.FromSeconds(Math.Max(5, settings.Warmup.TotalSeconds));
             var duration = TimeSpan.FromSeconds(settings.SoakSeconds);
@@ -162,40 +183,6 @@ internal static class Soak
         }
 
         return candidates.FirstOrDefault(p => File.Exists(p) && File.Exists(Path.ChangeExtension(p, ".runtimeconfig.json")));
-    }
-
-    private static int FreePort()
-    {
-        var listener = new TcpListener(IPAddress.Loopback, 0);
-        listener.Start();
-        var port = ((IPEndPoint)listener.LocalEndpoint).Port;
-        listener.Stop();
-        return port;
-    }
-
-    private static async Task WaitForPortAsync(int port, Process adapter)
-    {
-        var deadline = Stopwatch.StartNew();
-        while (deadline.Elapsed < TimeSpan.FromSeconds(60))
-        {
-            if (adapter.HasExited)
-            {
-                throw new InvalidOperationException($"The adapter exited with code {adapter.ExitCode} before listening.");
-            }
-
-            try
-            {
-                using var probe = new TcpClient();
-                await probe.ConnectAsync(IPAddress.Loopback, port).ConfigureAwait(false);
-                return;
-            }
-            catch (SocketException)
-            {
-                await Task.Delay(100).ConfigureAwait(false);
-            }
-        }
-
-        throw new TimeoutException($"The adapter did not listen on port {port} within 60 s.");
     }
 
     /// <summary>SIGTERM first so the adapter closes its sessions and removes its shadow copies; kill only if it hangs.</summary>
