@@ -15,8 +15,9 @@ internal static class Soak
     private const int WindowSeconds = 10;
 
     // The adapter's start line, "Adapter <id> serves <n> MMUs on <host>:<port>.", with the port it actually bound.
-    private static readonly Regex Serving = new(@"serves \d+ MMUs on [^\s:]+:(\d+)\.", RegexOptions.CultureInvariant);
+    private static readonly Regex Serving = new(@"serves \d+ MMUs on [^\s:]+:(?<port>\d+)\.", RegexOptions.CultureInvariant | RegexOptions.ExplicitCapture, TimeSpan.FromSeconds(1));
 
+    [System.Runtime.InteropServices.StructLayout(System.Runtime.InteropServices.LayoutKind.Auto)]
     private readonly record struct Sample(double Second, long WorkingSet, long RssAnon);
 
     public static async Task<int> RunAsync(BenchSettings settings)
@@ -56,7 +57,7 @@ internal static class Soak
 
             if (Serving.Match(e.Data) is { Success: true } serving)
             {
-                listening.TrySetResult(int.Parse(serving.Groups[1].Value, CultureInfo.InvariantCulture));
+                listening.TrySetResult(int.Parse(serving.Groups["port"].Value, CultureInfo.InvariantCulture));
             }
         };
         adapter.ErrorDataReceived += (_, e) => { if (e.Data != null) { lock (log) { log.AppendLine(e.Data); } } };

@@ -135,7 +135,7 @@ public static class CliCommandLine
         }
         catch (SimulationSetupException e)
         {
-            Err(parse).WriteLine(e.Message);
+            await Err(parse).WriteLineAsync(e.Message).ConfigureAwait(false);
             return 1;
         }
 
@@ -143,23 +143,23 @@ public static class CliCommandLine
         var files = RunOutputs.Write([recording], output, outcome.Mmu.Name);
         var console = Out(parse);
         var steps = recording.Frames.Count - 1;
-        console.WriteLine($"{outcome.Mmu.Name} ({outcome.Mmu.ID}): {(outcome.Error != null ? "FAILED" : outcome.Ended ? "ended" : "did not end")} after {steps} steps ({(steps * options.Dt).ToString("0.###", CultureInfo.InvariantCulture)} s simulated, {watch.Elapsed.TotalSeconds.ToString("0.00", CultureInfo.InvariantCulture)} s wall time).");
-        console.WriteLine($"  Events: {(recording.Events.Count == 0 ? "none" : string.Join(", ", recording.Events.Select(e => string.Create(CultureInfo.InvariantCulture, $"{e.Type}@{e.Frame}"))))}");
-        console.WriteLine("  Files:");
+        await console.WriteLineAsync($"{outcome.Mmu.Name} ({outcome.Mmu.ID}): {(outcome.Error != null ? "FAILED" : outcome.Ended ? "ended" : "did not end")} after {steps} steps ({(steps * options.Dt).ToString("0.###", CultureInfo.InvariantCulture)} s simulated, {watch.Elapsed.TotalSeconds.ToString("0.00", CultureInfo.InvariantCulture)} s wall time).").ConfigureAwait(false);
+        await console.WriteLineAsync($"  Events: {(recording.Events.Count == 0 ? "none" : string.Join(", ", recording.Events.Select(e => string.Create(CultureInfo.InvariantCulture, $"{e.Type}@{e.Frame}"))))}").ConfigureAwait(false);
+        await console.WriteLineAsync("  Files:").ConfigureAwait(false);
         foreach (var file in files.All)
         {
-            console.WriteLine("    " + Path.GetFullPath(file));
+            await console.WriteLineAsync("    " + Path.GetFullPath(file)).ConfigureAwait(false);
         }
 
         if (outcome.Error != null)
         {
-            Err(parse).WriteLine(outcome.Error);
+            await Err(parse).WriteLineAsync(outcome.Error).ConfigureAwait(false);
             return 1;
         }
 
         if (!outcome.Ended)
         {
-            Err(parse).WriteLine($"The MMU did not raise 'end' within {options.Duration.ToString("0.###", CultureInfo.InvariantCulture)} s; raise --duration if it needs longer.");
+            await Err(parse).WriteLineAsync($"The MMU did not raise 'end' within {options.Duration.ToString("0.###", CultureInfo.InvariantCulture)} s; raise --duration if it needs longer.").ConfigureAwait(false);
             return 2;
         }
 
@@ -227,12 +227,12 @@ public static class CliCommandLine
             var target = parse.GetValue(path)!;
             if (!File.Exists(target) && !Directory.Exists(target))
             {
-                Err(parse).WriteLine($"{target}: no such file or folder.");
+                await Err(parse).WriteLineAsync($"{target}: no such file or folder.").ConfigureAwait(false);
                 return 1;
             }
 
             var problems = await ValidateCommand.ValidateAsync(target, new ValidationOptions(!parse.GetValue(noLoad), TimeSpan.FromSeconds(parse.GetValue(timeout)))).ConfigureAwait(false);
-            Out(parse).Write(string.Equals(parse.GetValue(format), "json", StringComparison.Ordinal) ? PackageValidation.RenderJson(problems, target) : PackageValidation.RenderText(problems, target));
+            await Out(parse).WriteAsync(string.Equals(parse.GetValue(format), "json", StringComparison.Ordinal) ? PackageValidation.RenderJson(problems, target) : PackageValidation.RenderText(problems, target)).ConfigureAwait(false);
             return problems.Count(p => p.Severity == ManifestSeverity.Error);
         });
         return command;

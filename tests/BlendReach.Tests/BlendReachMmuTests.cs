@@ -76,7 +76,7 @@ public class BlendReachMmuTests
         for (var n = 0; n < 6; n++)
         {
             var target = region.Sample(random);
-            var outcome = ReachDriver.Run(mmu, avatar, start, target, left: false, new Dictionary<string, string> { ["Refine"] = "true" });
+            var outcome = ReachDriver.Run(mmu, avatar, start, target, left: false, new Dictionary<string, string>(StringComparer.Ordinal) { ["Refine"] = "true" });
             Assert.True(outcome.Accepted, outcome.Message);
             Assert.True(outcome.Error <= 0.001, $"target {region.Describe(target)}: {outcome.Error * 1000:F2} mm");
             Assert.True(outcome.MaxTurnDegrees <= 10, $"a joint turned {outcome.MaxTurnDegrees:F1} degrees in one frame");
@@ -141,8 +141,8 @@ public class BlendReachMmuTests
         var constraint = new MConstraint("c") { GeometryConstraint = new MGeometryConstraint("") { ParentToConstraint = new MTransform("c", target.ToMVector3(), new MQuaternion(0, 0, 0, 1)) } };
         foreach (var instruction in new[]
         {
-            Instruction(new() { ["TargetID"] = "cup-1" }),
-            Instruction(new() { ["GoalObjectName"] = "Cup" }),
+            Instruction(new(StringComparer.Ordinal) { ["TargetID"] = "cup-1" }),
+            Instruction(new(StringComparer.Ordinal) { ["GoalObjectName"] = "Cup" }),
             new MInstruction("c", "reach", "Pose/Reach") { Properties = [], Constraints = [constraint] },
         })
         {
@@ -170,7 +170,7 @@ public class BlendReachMmuTests
         var region = new ReachRegion(avatar, start, left: false);
         var reachable = region.At(0.7, 0, 10);
         var far = region.At(1.3, 0, 10);
-        var instruction = Instruction(new() { ["TargetPosition"] = Position(far) });
+        var instruction = Instruction(new(StringComparer.Ordinal) { ["TargetPosition"] = Position(far) });
         var response = mmu.AssignInstruction(instruction, new MSimulationState(new MAvatarPostureValues("avatar", start), new MAvatarPostureValues("avatar", start)));
         Assert.False(response.Successful);
         var log = string.Join(" ", response.LogData);
@@ -180,7 +180,7 @@ public class BlendReachMmuTests
         var check = mmu.CheckPrerequisites(instruction);
         Assert.False(check.Successful);
         Assert.Contains("not within reach", string.Join(" ", check.LogData), StringComparison.Ordinal);
-        Assert.True(mmu.CheckPrerequisites(Instruction(new() { ["TargetPosition"] = Position(reachable) })).Successful);
+        Assert.True(mmu.CheckPrerequisites(Instruction(new(StringComparer.Ordinal) { ["TargetPosition"] = Position(reachable) })).Successful);
     }
 
     [Fact]
@@ -192,8 +192,8 @@ public class BlendReachMmuTests
         var start = ReachDriver.StandingPosture(avatar, Vector3D.Zero, 0);
         var right = new ReachRegion(avatar, start, left: false).At(0.6, 20, 35);
         var left = new Vector3D(-right.X, right.Y, right.Z);
-        var (rp, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(right) }), start);
-        var (lp, _) = Run(mmu, Instruction(new() { ["TargetPosition"] = Position(left), ["Hand"] = "Left" }), start);
+        var (rp, _) = Run(mmu, Instruction(new(StringComparer.Ordinal) { ["TargetPosition"] = Position(right) }), start);
+        var (lp, _) = Run(mmu, Instruction(new(StringComparer.Ordinal) { ["TargetPosition"] = Position(left), ["Hand"] = "Left" }), start);
         var rw = Wrist(avatar, rp);
         var lw = Wrist(avatar, lp, MJointType.LeftWrist);
         Assert.True(Vector3D.Distance(new Vector3D(-rw.X, rw.Y, rw.Z), lw) < 1e-6, $"right {rw}, left {lw}");
@@ -211,7 +211,7 @@ public class BlendReachMmuTests
     [Fact]
     public void BlendMode_of_the_2d_blend_space_is_refused_with_a_reason()
     {
-        var response = new BlendReachMMU().Initialize(DefaultAvatar.Create("a"), new() { ["BlendMode"] = "FreeformCartesian" });
+        var response = new BlendReachMMU().Initialize(DefaultAvatar.Create("a"), new(StringComparer.Ordinal) { ["BlendMode"] = "FreeformCartesian" });
         Assert.False(response.Successful);
         Assert.Contains("no longer an option", string.Join(" ", response.LogData), StringComparison.Ordinal);
     }
@@ -233,8 +233,8 @@ public class BlendReachMmuTests
         Assert.Empty(package.Validation.Errors);
         Assert.Equal("BlendReach.dll", package.AssemblyFile.RelativePath.ToString());
         var files = package.Files.Select(f => f.RelativePath.ToString().Replace('\\', '/')).ToList();
-        Assert.Contains("Data/reach-table.csv", files);
-        Assert.Contains("Clips/blend-space.json", files);
+        Assert.Contains("Data/reach-table.csv", files, StringComparer.Ordinal);
+        Assert.Contains("Clips/blend-space.json", files, StringComparer.Ordinal);
         Assert.Equal(75, files.Count(f => f.StartsWith("Clips/", StringComparison.Ordinal) && f.EndsWith(".bvh", StringComparison.Ordinal)));
         Assert.DoesNotContain(files, f => f.StartsWith("MMICSharp", StringComparison.Ordinal));
         Assert.Equal(File.ReadAllText(TestAvatars.ShippedTable), File.ReadAllText(Path.Combine(folder, "Data", "reach-table.csv")));
@@ -259,7 +259,7 @@ public class BlendReachMmuTests
             var result = mmu.DoStep(ReachDriver.Dt, new MSimulationState(initial, new MAvatarPostureValues("avatar", posture)));
             posture = result.Posture.PostureData;
             events.AddRange(result.Events);
-            if (result.Events.Any(e => e.Type == mmiConstants.MSimulationEvent_End))
+            if (result.Events.Any(e => string.Equals(e.Type, mmiConstants.MSimulationEvent_End, StringComparison.Ordinal)))
             {
                 return (posture, events);
             }

@@ -99,7 +99,7 @@ public class BvhTests
             """;
         var document = BvhReader.Parse(text);
         var avatar = DefaultAvatar.Create("mocap");
-        var map = new Dictionary<string, MJointType>
+        var map = new Dictionary<string, MJointType>(StringComparer.Ordinal)
         {
             ["Hips"] = MJointType.PelvisCentre,
             ["RShoulder"] = MJointType.RightShoulder,

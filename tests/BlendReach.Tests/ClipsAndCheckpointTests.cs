@@ -15,7 +15,7 @@ public class CustomClipsTests
         // The shipped clips with joints renamed the way a motion-capture rig might call them, and a blend-space.json
         // whose jointMap names every joint: the MMU must reach exactly as with its own clips.
         using var folder = new TempFolder();
-        var renames = new Dictionary<string, string> { ["RightShoulder"] = "R_UpperArm", ["RightElbow"] = "R_Forearm", ["RightWrist"] = "R_Hand", ["T1T2Joint"] = "Chest" };
+        var renames = new Dictionary<string, string>(StringComparer.Ordinal) { ["RightShoulder"] = "R_UpperArm", ["RightElbow"] = "R_Forearm", ["RightWrist"] = "R_Hand", ["T1T2Joint"] = "Chest" };
         foreach (var file in Directory.GetFiles(TestAvatars.ClipsFolder, "*.bvh"))
         {
             var text = File.ReadAllText(file);
@@ -28,13 +28,13 @@ public class CustomClipsTests
         }
 
         var avatar = DefaultAvatar.Create("avatar");
-        var map = avatar.ZeroPosture.Joints.ToDictionary(j => renames.TryGetValue(j.ID, out var renamed) ? renamed : j.ID, j => j.Type.ToString());
+        var map = avatar.ZeroPosture.Joints.ToDictionary(j => renames.TryGetValue(j.ID, out var renamed) ? renamed : j.ID, j => j.Type.ToString(), StringComparer.Ordinal);
         var json = File.ReadAllText(Path.Combine(TestAvatars.ClipsFolder, "blend-space.json"))
             .Replace("\"side\": \"Right\",", "\"side\": \"Right\",\n  \"jointMap\": " + System.Text.Json.JsonSerializer.Serialize(map) + ",", StringComparison.Ordinal);
         Assert.Contains("R_UpperArm", json, StringComparison.Ordinal);
         File.WriteAllText(Path.Combine(folder.Path, "blend-space.json"), json);
 
-        var custom = BlendReachMmuTests.Initialized(avatar, new() { ["ClipsFolder"] = folder.Path });
+        var custom = BlendReachMmuTests.Initialized(avatar, new(StringComparer.Ordinal) { ["ClipsFolder"] = folder.Path });
         Assert.Equal("rebuilt", custom.Model!.TableSource);
         var shipped = BlendReachMmuTests.Initialized(avatar);
         var a = custom.Model!.RightTable.Positions;
@@ -53,7 +53,7 @@ public class CustomClipsTests
 
         var clips = string.Join(",", Directory.GetFiles(folder.Path, "*.bvh").Select((f, n) => string.Create(CultureInfo.InvariantCulture, $"{{\"name\": \"c{n}\", \"file\": \"{Path.GetFileName(f)}\", \"x\": {n / 10.0}, \"y\": 0}}")));
         File.WriteAllText(Path.Combine(folder.Path, "blend-space.json"), $"{{\"mode\": \"FreeformDirectional\", \"clips\": [{clips}]}}");
-        var response = new BlendReachMMU().Initialize(DefaultAvatar.Create("a"), new() { ["ClipsFolder"] = folder.Path });
+        var response = new BlendReachMMU().Initialize(DefaultAvatar.Create("a"), new(StringComparer.Ordinal) { ["ClipsFolder"] = folder.Path });
         Assert.False(response.Successful);
         var log = string.Join(" ", response.LogData);
         Assert.Contains("needs azimuth and elevation", log, StringComparison.Ordinal);
@@ -85,7 +85,7 @@ public class CheckpointTests
         var target = new ReachRegion(avatar, start, left: true).At(0.7, -20, 30);
         var instruction = new MInstruction("i1", "reach", "Pose/Reach")
         {
-            Properties = new() { ["TargetPosition"] = FormattableString.Invariant($"{target.X:R},{target.Y:R},{target.Z:R}"), ["Hand"] = "Left", ["Refine"] = "true" },
+            Properties = new(StringComparer.Ordinal) { ["TargetPosition"] = FormattableString.Invariant($"{target.X:R},{target.Y:R},{target.Z:R}"), ["Hand"] = "Left", ["Refine"] = "true" },
         };
         var initial = new MAvatarPostureValues("avatar", start);
         Assert.True(mmu.AssignInstruction(instruction, new MSimulationState(initial, initial)).Successful);
@@ -133,7 +133,7 @@ public class MotionQualityTests
             var left = k % 2 == 1;
             var region = new ReachRegion(avatar, tpose, left);
             var target = region.Sample(random);
-            var outcome = ReachDriver.Run(mmu, avatar, tpose, target, left, new Dictionary<string, string> { ["BlendInDuration"] = "0.1" });
+            var outcome = ReachDriver.Run(mmu, avatar, tpose, target, left, new Dictionary<string, string>(StringComparer.Ordinal) { ["BlendInDuration"] = "0.1" });
             Assert.True(outcome.Accepted, outcome.Message);
             Assert.True(outcome.MaxTurnDegrees <= 10, $"reach {k}: a joint turned {outcome.MaxTurnDegrees:F1} degrees in one frame");
             Assert.True(outcome.Error < 0.010, $"reach {k}: {outcome.Error * 1000:F1} mm");
@@ -151,13 +151,13 @@ public class MotionQualityTests
         var initial = new MAvatarPostureValues("avatar", start);
         var state = new MSimulationState(initial, initial);
 
-        Assert.False(mmu.AssignInstruction(new MInstruction("a", "reach", "Pose/Reach") { Properties = new() { ["TargetPosition"] = position, ["Hand"] = "Middle" } }, state).Successful);
-        Assert.False(mmu.AssignInstruction(new MInstruction("b", "reach", "Pose/Reach") { Properties = new() { ["TargetPosition"] = "1,2" } }, state).Successful);
-        Assert.False(mmu.AssignInstruction(new MInstruction("c", "reach", "Pose/Reach") { Properties = new() { ["TargetID"] = "nowhere" } }, state).Successful);
+        Assert.False(mmu.AssignInstruction(new MInstruction("a", "reach", "Pose/Reach") { Properties = new(StringComparer.Ordinal) { ["TargetPosition"] = position, ["Hand"] = "Middle" } }, state).Successful);
+        Assert.False(mmu.AssignInstruction(new MInstruction("b", "reach", "Pose/Reach") { Properties = new(StringComparer.Ordinal) { ["TargetPosition"] = "1,2" } }, state).Successful);
+        Assert.False(mmu.AssignInstruction(new MInstruction("c", "reach", "Pose/Reach") { Properties = new(StringComparer.Ordinal) { ["TargetID"] = "nowhere" } }, state).Successful);
         Assert.False(mmu.AssignInstruction(new MInstruction("d", "reach", "Pose/Reach") { Properties = [] }, state).Successful);
-        Assert.False(mmu.AssignInstruction(new MInstruction("e", "reach", "Pose/Reach") { Properties = new() { ["TargetPosition"] = position, ["Refine"] = "maybe" } }, state).Successful);
+        Assert.False(mmu.AssignInstruction(new MInstruction("e", "reach", "Pose/Reach") { Properties = new(StringComparer.Ordinal) { ["TargetPosition"] = position, ["Refine"] = "maybe" } }, state).Successful);
 
-        Assert.True(mmu.AssignInstruction(new MInstruction("f", "reach", "Pose/Reach") { Properties = new() { ["TargetPosition"] = position } }, state).Successful);
+        Assert.True(mmu.AssignInstruction(new MInstruction("f", "reach", "Pose/Reach") { Properties = new(StringComparer.Ordinal) { ["TargetPosition"] = position } }, state).Successful);
         var moved = mmu.DoStep(0.2, state).Posture.PostureData;
         Assert.NotEqual(start, moved);
         Assert.True(mmu.Abort("f").Successful);

@@ -23,7 +23,7 @@ public sealed class ThroughTheAdapterTests(AdapterProcess adapter) : IClassFixtu
         var client = new MMIAdapterClient(adapter.Address, Patient);
         var session = $"{scene}:{avatar.AvatarID}";
         Assert.True((await client.CreateSession(session)).Successful);
-        Assert.Contains(Id, (await client.LoadMMUs([Id], session)).Keys);
+        Assert.Contains(Id, (await client.LoadMMUs([Id], session)).Keys, StringComparer.Ordinal);
         var init = await client.Initialize(avatar, [], Id, session);
         Assert.True(init.Successful, string.Join(" ", init.LogData ?? []));
         return (client, session);
@@ -57,7 +57,7 @@ public sealed class ThroughTheAdapterTests(AdapterProcess adapter) : IClassFixtu
         var leftRegion = new ReachRegion(avatar, start, left: true);
         var left = await Reach(client, session, avatar, start, leftRegion.At(0.7, 10, 20), left: true);
         Assert.True(left.Accepted && left.Error <= 0.025, $"left hand: {left.Message} {left.Error * 1000:F1} mm");
-        var refined = await Reach(client, session, avatar, start, region.At(0.5, -30, 45), left: false, new() { ["Refine"] = "true" });
+        var refined = await Reach(client, session, avatar, start, region.At(0.5, -30, 45), left: false, new(StringComparer.Ordinal) { ["Refine"] = "true" });
         Assert.True(refined.Accepted && refined.Error <= 0.001, $"refined: {refined.Message} {refined.Error * 1000:F2} mm");
 
         // A target out of any arm's reach is refused with the distance.

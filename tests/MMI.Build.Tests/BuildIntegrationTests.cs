@@ -57,7 +57,7 @@ public sealed class BuildIntegrationTests : IDisposable
         Assert.Equal(["end"], description.Events);
 
         var files = Directory.EnumerateFiles(packageFolder).Select(Path.GetFileName).ToArray();
-        Assert.Contains("TurnHead.dll", files);
+        Assert.Contains("TurnHead.dll", files, StringComparer.Ordinal);
         Assert.DoesNotContain(files, f => ContractAssemblies.IsContractAssembly(f!) || f!.StartsWith("Newtonsoft", StringComparison.Ordinal));
 
         var zip = Path.Combine(project, "bin", "Debug", "TurnHead.zip");
@@ -165,6 +165,7 @@ public sealed class BuildIntegrationTests : IDisposable
     {
         var start = new ProcessStartInfo("dotnet", ["build", project, "-nologo", "-v:minimal", "-nodeReuse:false", "-p:UseSharedCompilation=false"])
         {
+            UseShellExecute = false,
             RedirectStandardOutput = true,
             RedirectStandardError = true,
             WorkingDirectory = project,

@@ -28,10 +28,10 @@ public sealed class GeneratedMmuTests(AuthoringKit kit, ITestOutputHelper output
     public void The_feed_option_writes_a_nuget_config_that_takes_our_packages_from_the_feed_only()
     {
         var config = XDocument.Load(Path.Combine(kit.SolutionDirectory, "nuget.config"));
-        var sources = config.Descendants("packageSources").Elements("add").ToDictionary(a => (string)a.Attribute("key")!, a => (string)a.Attribute("value")!);
+        var sources = config.Descendants("packageSources").Elements("add").ToDictionary(a => (string)a.Attribute("key")!, a => (string)a.Attribute("value")!, StringComparer.Ordinal);
         Assert.Equal(kit.Feed, sources["mmi-kit"]);
-        var mapped = config.Descendants("packageSource").Single(p => (string?)p.Attribute("key") == "mmi-kit").Elements("package").Select(p => (string)p.Attribute("pattern")!);
-        Assert.Equal(["MMIStandard", "MMICSharp", "MMI.Build", "MMI.Templates"], mapped);
+        var mapped = config.Descendants("packageSource").Single(p => string.Equals((string?)p.Attribute("key"), "mmi-kit", StringComparison.Ordinal)).Elements("package").Select(p => (string)p.Attribute("pattern")!);
+        Assert.Equal(["MMIStandard", "MMICSharp", "MMI.Build", "MMI.Templates"], mapped, StringComparer.Ordinal);
     }
 
     [Fact]
@@ -50,13 +50,13 @@ public sealed class GeneratedMmuTests(AuthoringKit kit, ITestOutputHelper output
         Assert.True(File.Exists(kit.PackageZip), $"no {kit.PackageZip}\n{kit.Build}");
         using var zip = ZipFile.OpenRead(kit.PackageZip);
         var entries = zip.Entries.Where(e => e.Name.Length > 0).ToList();
-        var manifest = entries.Single(e => e.Name == "description.json");
+        var manifest = entries.Single(e => string.Equals(e.Name, "description.json", StringComparison.Ordinal));
         using (var reader = new StreamReader(manifest.Open()))
         {
             AssertDescription(reader.ReadToEnd());
         }
 
-        Assert.Contains(entries, e => e.Name == $"{AuthoringKit.MmuName}.dll");
+        Assert.Contains(entries, e => string.Equals(e.Name, $"{AuthoringKit.MmuName}.dll", StringComparison.Ordinal));
         Assert.DoesNotContain(entries, e => ContractAssemblies.IsContractAssembly(e.Name));
     }
 
@@ -90,7 +90,7 @@ public sealed class GeneratedMmuTests(AuthoringKit kit, ITestOutputHelper output
         Assert.Equal(AuthoringKit.MotionType, root.GetProperty("MotionType").GetString());
         Assert.Equal(AuthoringKit.Author, root.GetProperty("Author").GetString());
         Assert.Equal($"{AuthoringKit.MmuName}.dll", root.GetProperty("AssemblyName").GetString());
-        Assert.Equal(["abort", "end", "start"], root.GetProperty("Events").EnumerateArray().Select(e => e.GetString()).Order());
-        Assert.Contains("Angle", root.GetProperty("Parameters").EnumerateArray().Select(p => p.GetProperty("Name").GetString()));
+        Assert.Equal(["abort", "end", "start"], root.GetProperty("Events").EnumerateArray().Select(e => e.GetString()).Order(StringComparer.Ordinal), StringComparer.Ordinal);
+        Assert.Contains("Angle", root.GetProperty("Parameters").EnumerateArray().Select(p => p.GetProperty("Name").GetString()), StringComparer.Ordinal);
     }
 }

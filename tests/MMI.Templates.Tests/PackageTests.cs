@@ -16,7 +16,7 @@ public sealed class PackageTests(AuthoringKit kit)
         var package = Path.Combine(kit.Feed, $"{id}.{kit.Version}.nupkg");
         using (var zip = ZipFile.OpenRead(package))
         {
-            var entries = zip.Entries.Select(e => e.FullName).ToHashSet();
+            var entries = zip.Entries.Select(e => e.FullName).ToHashSet(StringComparer.Ordinal);
             Assert.Contains($"lib/net10.0/{id}.dll", entries);
             Assert.Contains($"lib/net10.0/{id}.xml", entries);
             Assert.Contains("README.md", entries);
@@ -27,11 +27,11 @@ public sealed class PackageTests(AuthoringKit kit)
             Assert.Equal("Apache-2.0", nuspec.Element(nuspec.Name.Namespace + "license")!.Value);
             Assert.Equal("README.md", nuspec.Element(nuspec.Name.Namespace + "readme")!.Value);
             Assert.False(string.IsNullOrWhiteSpace(nuspec.Element(nuspec.Name.Namespace + "description")?.Value));
-            Assert.Contains("MMI", nuspec.Element(nuspec.Name.Namespace + "tags")!.Value.Split(' '));
+            Assert.Contains("MMI", nuspec.Element(nuspec.Name.Namespace + "tags")!.Value.Split(' '), StringComparer.Ordinal);
         }
 
         using var symbols = ZipFile.OpenRead(Path.Combine(kit.Feed, $"{id}.{kit.Version}.snupkg"));
-        Assert.Contains(symbols.Entries, e => e.FullName == $"lib/net10.0/{id}.pdb");
+        Assert.Contains(symbols.Entries, e => string.Equals(e.FullName, $"lib/net10.0/{id}.pdb", StringComparison.Ordinal));
     }
 
     [Fact]
@@ -39,7 +39,7 @@ public sealed class PackageTests(AuthoringKit kit)
     {
         using var zip = ZipFile.OpenRead(Path.Combine(kit.Feed, $"MMICSharp.{kit.Version}.nupkg"));
         var nuspec = Nuspec(zip, "MMICSharp");
-        var dependency = nuspec.Descendants(nuspec.Name.Namespace + "dependency").Single(d => (string?)d.Attribute("id") == "MMIStandard");
+        var dependency = nuspec.Descendants(nuspec.Name.Namespace + "dependency").Single(d => string.Equals((string?)d.Attribute("id"), "MMIStandard", StringComparison.Ordinal));
         Assert.Equal(kit.Version, (string?)dependency.Attribute("version"));
     }
 
@@ -48,8 +48,8 @@ public sealed class PackageTests(AuthoringKit kit)
     {
         using var zip = ZipFile.OpenRead(kit.TemplatePackage);
         var entries = zip.Entries.Select(e => e.FullName).ToList();
-        Assert.Contains("content/mmi-mmu/.template.config/template.json", entries);
-        Assert.Contains("content/mmi-mmu/MyMmu.sln", entries);
+        Assert.Contains("content/mmi-mmu/.template.config/template.json", entries, StringComparer.Ordinal);
+        Assert.Contains("content/mmi-mmu/MyMmu.sln", entries, StringComparer.Ordinal);
         Assert.DoesNotContain(entries, e => e.StartsWith("lib/", StringComparison.Ordinal) || e.Contains("/bin/", StringComparison.Ordinal) || e.Contains("/obj/", StringComparison.Ordinal));
         var nuspec = Nuspec(zip, "MMI.Templates");
         Assert.Equal("Template", (string?)nuspec.Descendants(nuspec.Name.Namespace + "packageType").Single().Attribute("name"));
@@ -58,6 +58,6 @@ public sealed class PackageTests(AuthoringKit kit)
     private static XElement Nuspec(ZipArchive zip, string id)
     {
         using var stream = zip.GetEntry($"{id}.nuspec")!.Open();
-        return XDocument.Load(stream).Root!.Elements().First(e => e.Name.LocalName == "metadata");
+        return XDocument.Load(stream).Root!.Elements().First(e => string.Equals(e.Name.LocalName, "metadata", StringComparison.Ordinal));
     }
 }

@@ -20,13 +20,13 @@ public sealed class TemplateInstallTests(AuthoringKit kit)
 
         var fromFolder = Files(Path.Combine(work, AuthoringKit.MmuName));
         var fromPackage = Files(kit.SolutionDirectory);
-        Assert.Equal(fromPackage.Keys.Order(), fromFolder.Keys.Order());
+        Assert.Equal(fromPackage.Keys.Order(StringComparer.Ordinal), fromFolder.Keys.Order(StringComparer.Ordinal));
         foreach (var (file, text) in fromPackage)
         {
             // The solution's project GUIDs are made fresh for every new solution.
             if (!file.EndsWith(".sln", StringComparison.Ordinal))
             {
-                Assert.True(text == fromFolder[file], $"{file} differs");
+                Assert.True(string.Equals(text, fromFolder[file], StringComparison.Ordinal), $"{file} differs");
             }
         }
     }
@@ -46,5 +46,5 @@ public sealed class TemplateInstallTests(AuthoringKit kit)
     private static Dictionary<string, string> Files(string root) => Directory.EnumerateFiles(root, "*", SearchOption.AllDirectories)
         .Select(f => Path.GetRelativePath(root, f).Replace('\\', '/'))
         .Where(f => !f.Split('/').Any(part => part is "bin" or "obj" or "TestResults"))
-        .ToDictionary(f => f, f => File.ReadAllText(Path.Combine(root, f)));
+        .ToDictionary(f => f, f => File.ReadAllText(Path.Combine(root, f)), StringComparer.Ordinal);
 }

@@ -26,7 +26,7 @@ public sealed class TemplateSourceTests
     {
         var pinned = XDocument.Load(Path.Combine(RepositoryPaths.Root, "Directory.Packages.props"))
             .Descendants("PackageVersion")
-            .ToDictionary(p => (string)p.Attribute("Include")!, p => (string)p.Attribute("Version")!);
+            .ToDictionary(p => (string)p.Attribute("Include")!, p => (string)p.Attribute("Version")!, StringComparer.Ordinal);
         var references = Directory.EnumerateFiles(Content, "*.csproj", SearchOption.AllDirectories)
             .SelectMany(f => XDocument.Load(f).Descendants("PackageReference"))
             .Select(r => ((string)r.Attribute("Include")!, (string)r.Attribute("Version")!))
@@ -71,7 +71,7 @@ public sealed class TemplateSourceTests
 
             var declared = XDocument.Load(project).Descendants("IsPackable").Select(e => e.Value.Trim()).LastOrDefault();
             var expected = packable.Contains(relative) ? "true" : "false";
-            if (declared != expected)
+            if (!string.Equals(declared, expected, StringComparison.Ordinal))
             {
                 unmarked.Add($"{relative}: IsPackable {declared ?? "(not set)"}, expected {expected}");
             }

@@ -44,7 +44,7 @@ public sealed class WalkThroughTests(AuthoringKit kit)
         });
         await using var client = new MMIAdapterClient(host.Address);
         var loadable = await client.GetLoadableMMUs();
-        var description = Assert.Single(loadable, d => d.ID == AuthoringKit.MmuId);
+        var description = Assert.Single(loadable, d => string.Equals(d.ID, AuthoringKit.MmuId, StringComparison.Ordinal));
         Assert.Equal(AuthoringKit.MotionType, description.MotionType);
 
         const string Session = "walk-through:avatar";
@@ -59,7 +59,7 @@ public sealed class WalkThroughTests(AuthoringKit kit)
         skeleton.InitializeAnthropometry(avatar);
         var zero = skeleton.GetCurrentPostureValues("avatar");
         var state = new MSimulationState(zero, zero) { Events = [], Constraints = [], SceneManipulations = [] };
-        var instruction = new MInstruction("turn-1", "turn", AuthoringKit.MotionType) { Properties = new() { ["Angle"] = "40" } };
+        var instruction = new MInstruction("turn-1", "turn", AuthoringKit.MotionType) { Properties = new(StringComparer.Ordinal) { ["Angle"] = "40" } };
         Assert.True((await client.CheckPrerequisites(instruction, AuthoringKit.MmuId, Session)).Successful);
         var assigned = await client.AssignInstruction(instruction, state, AuthoringKit.MmuId, Session);
         Assert.True(assigned.Successful, string.Join("; ", assigned.LogData ?? []));

@@ -71,7 +71,7 @@ public class CheckpointTests
     public void InverseLogic_is_kept_across_checkpoints()
     {
         var kit = new Kit();
-        kit.Mmu.ExecuteFunction("Setup", new Dictionary<string, string> { ["inverseLogic"] = "true" });
+        kit.Mmu.ExecuteFunction("Setup", new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "true" });
         var checkpoint = kit.Mmu.CreateCheckpoint();
 
         var other = new Kit();
@@ -80,8 +80,8 @@ public class CheckpointTests
         Assert.True(other.Mmu.InverseLogic);
 
         // It is the setting that is restored, in both directions.
-        other.Mmu.ExecuteFunction("Setup", new Dictionary<string, string> { ["inverseLogic"] = "false" });
-        var back = new Kit(new Dictionary<string, string> { ["inverseLogic"] = "true" });
+        other.Mmu.ExecuteFunction("Setup", new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "false" });
+        var back = new Kit(new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "true" });
         Assert.True(back.Mmu.RestoreCheckpoint(other.Mmu.CreateCheckpoint()).Successful);
         Assert.False(back.Mmu.InverseLogic);
     }
@@ -107,7 +107,7 @@ public class CheckpointTests
     [InlineData(new byte[] { 1, 2, 3 })]
     public void Garbage_is_refused_and_changes_nothing(byte[] data)
     {
-        var kit = new Kit(new Dictionary<string, string> { ["inverseLogic"] = "true" });
+        var kit = new Kit(new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "true" });
         kit.Assign(kit.ZeroPosture, ("Response", "1"));
         var before = kit.Mmu.CreateCheckpoint();
         Assert.False(kit.Mmu.RestoreCheckpoint(data).Successful);

@@ -38,7 +38,7 @@ public class DescriptionTests
         Assert.Equal(["start", "ready", "end", "abort"], description.Events);
         Assert.Equal(
             ["Response", "AngularVelocity", "Shakes", "inverseLogic"],
-            description.Parameters.Select(p => p.Name));
+            description.Parameters.Select(p => p.Name), StringComparer.Ordinal);
         Assert.All(description.Parameters, p => Assert.False(p.Required));
         Assert.All(description.Parameters, p => Assert.Contains("Default", p.Description, StringComparison.Ordinal));
     }

@@ -20,7 +20,7 @@ public class EventTests
         var events = frames.SelectMany(f => f.Result.Events.Select(e => (f.Number, Event: e))).ToList();
         Assert.Equal(
             [mmiConstants.MSimulationEvent_Start, mmiConstants.MSimulationEvent_Ready, mmiConstants.MSimulationEvent_End],
-            events.Select(e => e.Event.Type));
+            events.Select(e => e.Event.Type), StringComparer.Ordinal);
         Assert.All(events, e => Assert.Equal(instruction.ID, e.Event.Reference));
         Assert.All(events, e => Assert.Equal(instruction.Name, e.Event.Name));
         Assert.Equal(1, events[0].Number);
@@ -88,7 +88,7 @@ public class EventTests
         var kit = new Kit();
         kit.Assign(kit.ZeroPosture, ("Response", "1"));
         Assert.True(kit.Mmu.Abort(null).Successful);
-        Assert.Equal([mmiConstants.MSimulationEvent_Abort], kit.Mmu.DoStep(0.01, Kit.State(kit.ZeroPosture)).Events.Select(e => e.Type));
+        Assert.Equal([mmiConstants.MSimulationEvent_Abort], kit.Mmu.DoStep(0.01, Kit.State(kit.ZeroPosture)).Events.Select(e => e.Type), StringComparer.Ordinal);
     }
 
     [Fact]
@@ -103,8 +103,8 @@ public class EventTests
         Assert.Contains("someone-else", string.Join(" ", refused.LogData));
 
         var frames = kit.Run(kit.ZeroPosture, 0.01);
-        Assert.DoesNotContain(frames, f => f.EventTypes.Contains(mmiConstants.MSimulationEvent_Abort));
-        Assert.Contains(mmiConstants.MSimulationEvent_End, frames[^1].EventTypes);
+        Assert.DoesNotContain(frames, f => f.EventTypes.Contains(mmiConstants.MSimulationEvent_Abort, StringComparer.Ordinal));
+        Assert.Contains(mmiConstants.MSimulationEvent_End, frames[^1].EventTypes, StringComparer.Ordinal);
     }
 
     [Fact]

@@ -44,7 +44,7 @@ internal sealed class Kit
     {
         var instruction = new MInstruction(MInstructionFactory.GenerateID(), "NodAndShake", "Pose/NodAndShake")
         {
-            Properties = properties.ToDictionary(p => p.Key, p => p.Value),
+            Properties = properties.ToDictionary(p => p.Key, p => p.Value, StringComparer.Ordinal),
         };
         return instruction;
     }
@@ -82,7 +82,7 @@ internal sealed class Kit
             time += step;
             var result = Mmu.DoStep(step, State(input));
             frames.Add(new Frame(frame, time, result));
-            if (result.Events.Any(e => e.Type == mmiConstants.MSimulationEvent_End))
+            if (result.Events.Any(e => string.Equals(e.Type, mmiConstants.MSimulationEvent_End, StringComparison.Ordinal)))
             {
                 break;
             }

@@ -91,9 +91,9 @@ public class MotionTests
         kit.Assign(kit.ZeroPosture, ("Response", response), ("AngularVelocity", speed.ToString("R", System.Globalization.CultureInfo.InvariantCulture)), ("Shakes", shakes.ToString(System.Globalization.CultureInfo.InvariantCulture)));
         var frames = kit.Run(kit.ZeroPosture, dt, maxFrames: 10_000);
 
-        var duration = AnalyticDuration(response == "1" ? NodKeys : ShakeKeys(shakes), speed);
+        var duration = AnalyticDuration(string.Equals(response, "1", StringComparison.Ordinal) ? NodKeys : ShakeKeys(shakes), speed);
         Assert.Equal(Kit.EndFrame(duration, dt), frames.Count);
-        Assert.Contains(mmiConstants.MSimulationEvent_End, frames[^1].EventTypes);
+        Assert.Contains(mmiConstants.MSimulationEvent_End, frames[^1].EventTypes, StringComparer.Ordinal);
     }
 
     [Fact]
@@ -138,7 +138,7 @@ public class MotionTests
         var instruction = kit.Assign(kit.ZeroPosture, ("Response", "1"));
         var result = kit.Mmu.DoStep(5, Kit.State(kit.ZeroPosture));
 
-        Assert.Equal([mmiConstants.MSimulationEvent_Start, mmiConstants.MSimulationEvent_Ready, mmiConstants.MSimulationEvent_End], result.Events.Select(e => e.Type));
+        Assert.Equal([mmiConstants.MSimulationEvent_Start, mmiConstants.MSimulationEvent_Ready, mmiConstants.MSimulationEvent_End], result.Events.Select(e => e.Type), StringComparer.Ordinal);
         Assert.All(result.Events, e => Assert.Equal(instruction.ID, e.Reference));
         Assert.InRange(Kit.DegreesBetween(kit.NeckRotation(result.Posture), MQuaternion.Identity), 0, 1e-9);
     }
@@ -150,11 +150,11 @@ public class MotionTests
         kit.Assign(kit.ZeroPosture, ("Response", "0"));
         for (var i = 0; i < 50; i++)
         {
-            Assert.DoesNotContain(mmiConstants.MSimulationEvent_End, kit.Mmu.DoStep(0.02, Kit.State(kit.ZeroPosture)).Events.Select(e => e.Type));
+            Assert.DoesNotContain(mmiConstants.MSimulationEvent_End, kit.Mmu.DoStep(0.02, Kit.State(kit.ZeroPosture)).Events.Select(e => e.Type), StringComparer.Ordinal);
         }
 
         var last = kit.Mmu.DoStep(100, Kit.State(kit.ZeroPosture));
-        Assert.Equal([mmiConstants.MSimulationEvent_End], last.Events.Select(e => e.Type));
+        Assert.Equal([mmiConstants.MSimulationEvent_End], last.Events.Select(e => e.Type), StringComparer.Ordinal);
         var (nod, shake) = kit.HeadAngles(last.Posture);
         Assert.InRange(Math.Abs(nod) + Math.Abs(shake), 0, 1e-9);
     }
@@ -169,7 +169,7 @@ public class MotionTests
         }
 
         var normal = new Kit();
-        var inverse = new Kit(new Dictionary<string, string> { ["inverseLogic"] = "true" });
+        var inverse = new Kit(new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "true" });
         Assert.True(inverse.Mmu.InverseLogic);
 
         Assert.Equal(2, Turns(normal, "1", a => a.Nod).Count);
@@ -207,7 +207,7 @@ public class MotionTests
         Assert.True(frames.Count > straightFrames.Count);
 
         // ready marks the end of the transition; until then the neck moves straight towards identity at full speed.
-        var ready = frames.Single(f => f.EventTypes.Contains(mmiConstants.MSimulationEvent_Ready));
+        var ready = frames.Single(f => f.EventTypes.Contains(mmiConstants.MSimulationEvent_Ready, StringComparer.Ordinal));
         Assert.Equal(Kit.EndFrame(transition, dt), ready.Number);
         var first = kit.NeckRotation(frames[0].Result.Posture);
         Assert.InRange(Kit.DegreesBetween(first, bent), (speed * dt) - 1e-6, (speed * dt) + 1e-6);

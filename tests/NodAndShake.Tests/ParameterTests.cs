@@ -147,7 +147,7 @@ public class ParameterTests
     [InlineData("0", false)]
     public void InverseLogic_comes_from_the_Initialize_properties(string value, bool expected)
     {
-        var kit = new Kit(new Dictionary<string, string> { ["inverseLogic"] = value });
+        var kit = new Kit(new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = value });
         Assert.Equal(expected, kit.Mmu.InverseLogic);
         Assert.Equal(!expected, Nods(kit, ("Response", "1")));
     }
@@ -156,7 +156,7 @@ public class ParameterTests
     public void InverseLogic_defaults_to_false_and_an_unreadable_value_fails_Initialize()
     {
         Assert.False(new Kit().Mmu.InverseLogic);
-        var response = new NodAndShakeMMU().Initialize(DefaultAvatar.Create("x"), new Dictionary<string, string> { ["inverseLogic"] = "maybe" });
+        var response = new NodAndShakeMMU().Initialize(DefaultAvatar.Create("x"), new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "maybe" });
         Assert.False(response.Successful);
         Assert.Contains("maybe", string.Join(" ", response.LogData));
     }
@@ -168,13 +168,13 @@ public class ParameterTests
     public void Setup_and_Consume_through_ExecuteFunction_set_inverseLogic(string function)
     {
         var kit = new Kit();
-        var answer = kit.Mmu.ExecuteFunction(function, new Dictionary<string, string> { ["inverseLogic"] = "true" });
+        var answer = kit.Mmu.ExecuteFunction(function, new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "true" });
         Assert.Equal("true", answer["Successful"]);
         Assert.Equal("true", answer["inverseLogic"]);
         Assert.True(kit.Mmu.InverseLogic);
         Assert.False(Nods(kit, ("Response", "1")));
 
-        answer = kit.Mmu.ExecuteFunction(function, new Dictionary<string, string> { ["inverseLogic"] = "0" });
+        answer = kit.Mmu.ExecuteFunction(function, new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "0" });
         Assert.Equal("false", answer["inverseLogic"]);
         Assert.True(Nods(kit, ("Response", "1")));
     }
@@ -182,12 +182,12 @@ public class ParameterTests
     [Fact]
     public void Consume_without_the_key_reports_the_setting_and_a_bad_value_changes_nothing()
     {
-        var kit = new Kit(new Dictionary<string, string> { ["inverseLogic"] = "true" });
-        var query = kit.Mmu.ExecuteFunction("Consume", new Dictionary<string, string> { ["unrelated"] = "x" });
+        var kit = new Kit(new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "true" });
+        var query = kit.Mmu.ExecuteFunction("Consume", new Dictionary<string, string>(StringComparer.Ordinal) { ["unrelated"] = "x" });
         Assert.Equal("true", query["Successful"]);
         Assert.Equal("true", query["inverseLogic"]);
 
-        var bad = kit.Mmu.ExecuteFunction("Setup", new Dictionary<string, string> { ["inverseLogic"] = "sometimes" });
+        var bad = kit.Mmu.ExecuteFunction("Setup", new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "sometimes" });
         Assert.Equal("false", bad["Successful"]);
         Assert.Contains("sometimes", bad["Error"]);
         Assert.True(kit.Mmu.InverseLogic);
@@ -201,7 +201,7 @@ public class ParameterTests
     public void A_later_Initialize_without_the_key_keeps_the_persistent_setting()
     {
         var kit = new Kit();
-        kit.Mmu.ExecuteFunction("Setup", new Dictionary<string, string> { ["inverseLogic"] = "true" });
+        kit.Mmu.ExecuteFunction("Setup", new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "true" });
         Assert.True(kit.Mmu.Initialize(kit.Avatar, []).Successful);
         Assert.True(kit.Mmu.InverseLogic);
     }
@@ -212,7 +212,7 @@ public class ParameterTests
         var kit = new Kit();
         kit.Assign(kit.ZeroPosture, ("Response", "1"));
         kit.Mmu.DoStep(0.01, Kit.State(kit.ZeroPosture));
-        kit.Mmu.ExecuteFunction("Setup", new Dictionary<string, string> { ["inverseLogic"] = "true" });
+        kit.Mmu.ExecuteFunction("Setup", new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "true" });
         var angles = kit.Run(kit.ZeroPosture, 0.01).Select(f => kit.HeadAngles(f.Result.Posture)).ToList();
         Assert.True(angles.Max(a => Math.Abs(a.Nod)) > 25);
         Assert.True(angles.Max(a => Math.Abs(a.Shake)) < 0.5);

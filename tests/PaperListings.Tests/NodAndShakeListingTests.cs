@@ -12,7 +12,7 @@ public class NodAndShakeListingTests
         var mmu = new NodeAndShakeMMUImpl();
         var avatar = IntermediateSkeleton.GenerateFromDescriptionFile("listing");
 
-        Assert.True(mmu.Initialize(avatar, new Dictionary<string, string>()).Successful);
+        Assert.True(mmu.Initialize(avatar, new Dictionary<string, string>(StringComparer.Ordinal)).Successful);
         var neck = mmu.InitialNeckRotationForTest;
         Assert.Equal(1.0, neck.W, 12);
 

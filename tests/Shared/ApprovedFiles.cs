@@ -16,7 +16,7 @@ internal static class ApprovedFiles
         var approved = Path.Combine(folder, name + ".approved.txt");
         var received = Path.Combine(folder, name + ".received.txt");
         var expected = File.Exists(approved) ? File.ReadAllText(approved) : null;
-        if (expected != actual.Replace("\r\n", "\n"))
+        if (!string.Equals(expected, actual.Replace("\r\n", "\n"), StringComparison.Ordinal))
         {
             File.WriteAllText(received, actual);
             Assert.Fail($"{name} differs from {approved}; review {received} and copy it over the approved file if the change is intended.");

@@ -110,7 +110,8 @@ internal sealed class ScenarioRun : IAsyncDisposable
     {
         string sceneId;
         var offers = new Dictionary<string, (MMUDescription Description, List<MIPAddress> Addresses)>(StringComparer.Ordinal);
-        await using (var register = new MMIRegisterServiceClient(_registerAddress, _clientOptions))
+        var register = new MMIRegisterServiceClient(_registerAddress, _clientOptions);
+        await using (register.ConfigureAwait(false))
         {
             try
             {

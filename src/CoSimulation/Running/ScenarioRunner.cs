@@ -49,7 +49,8 @@ public static class ScenarioRunner
             throw new ArgumentOutOfRangeException(nameof(options), duration, "MaxDuration must be a positive number of seconds.");
         }
 
-        await using var run = new ScenarioRun(scenario, register, options, progress, cancellationToken);
+        var run = new ScenarioRun(scenario, register, options, progress, cancellationToken);
+        await using var runScope = run.ConfigureAwait(false);
         return await run.ExecuteAsync().ConfigureAwait(false);
     }
 }

@@ -18,9 +18,9 @@ internal static class PackCommand
     {
         if (!Directory.Exists(folder))
         {
-            error.WriteLine(File.Exists(folder)
+            await error.WriteLineAsync(File.Exists(folder)
                 ? $"{folder}: mmi pack needs the package folder, not a file; `mmi validate` checks a zip."
-                : $"{folder}: no such folder.");
+                : $"{folder}: no such folder.").ConfigureAwait(false);
             return 1;
         }
 
@@ -28,25 +28,25 @@ internal static class PackCommand
         var errors = problems.Count(p => p.Severity == ManifestSeverity.Error);
         if (problems.Count > 0)
         {
-            console.Write(PackageValidation.RenderText(problems, folder));
+            await console.WriteAsync(PackageValidation.RenderText(problems, folder)).ConfigureAwait(false);
         }
 
         if (errors > 0)
         {
-            error.WriteLine($"{folder}: not packed, because of {errors} error{(errors == 1 ? "" : "s")}; nothing was written.");
+            await error.WriteLineAsync($"{folder}: not packed, because of {errors} error{(errors == 1 ? "" : "s")}; nothing was written.").ConfigureAwait(false);
             return errors;
         }
 
         var zip = Path.GetFullPath(output ?? DefaultName(MmuPackage.Open(folder).Description));
         if (File.Exists(zip) && !force)
         {
-            error.WriteLine($"{zip} exists; give --force to replace it, or --out for another file.");
+            await error.WriteLineAsync($"{zip} exists; give --force to replace it, or --out for another file.").ConfigureAwait(false);
             return 1;
         }
 
         if (Directory.Exists(zip))
         {
-            error.WriteLine($"{zip} is a folder; give --out with a file name.");
+            await error.WriteLineAsync($"{zip} is a folder; give --out with a file name.").ConfigureAwait(false);
             return 1;
         }
 
@@ -56,18 +56,19 @@ internal static class PackCommand
         }
         catch (Exception e) when (e is ArgumentException or MmuPackageException or IOException or UnauthorizedAccessException)
         {
-            error.WriteLine($"{folder}: not packed: {e.Message}");
+            await error.WriteLineAsync($"{folder}: not packed: {e.Message}").ConfigureAwait(false);
             return 1;
         }
 
         int entries;
-        using (var archive = ZipFile.OpenRead(zip))
+        var archive = await ZipFile.OpenReadAsync(zip).ConfigureAwait(false);
+        await using (archive.ConfigureAwait(false))
         {
             entries = archive.Entries.Count;
         }
 
         var size = new FileInfo(zip).Length;
-        console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"Packed {zip}: {entries} entries, {size} bytes."));
+        await console.WriteLineAsync(string.Create(CultureInfo.InvariantCulture, $"Packed {zip}: {entries} entries, {size} bytes.")).ConfigureAwait(false);
         return 0;
     }
 

@@ -66,7 +66,8 @@ internal static class RunCommand
     /// </summary>
     private static async Task<int> WaitForMmusAsync(MIPAddress address, TimeSpan timeout, CancellationToken token)
     {
-        await using var register = new MMIRegisterServiceClient(address);
+        var register = new MMIRegisterServiceClient(address);
+        await using var registerScope = register.ConfigureAwait(false);
         var deadline = DateTime.UtcNow + timeout;
         var last = "";
         var stableSince = DateTime.UtcNow;

@@ -11,7 +11,7 @@ namespace MMIHosting.Instances;
 internal static class MmuLogging
 {
     private static readonly AsyncLocal<Target?> CurrentCall = new();
-    private static readonly object InstallLock = new();
+    private static readonly Lock InstallLock = new();
     private static volatile ILogger? _fallback;
 
     /// <summary>

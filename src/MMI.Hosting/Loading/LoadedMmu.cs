@@ -12,7 +12,7 @@ namespace MMIHosting.Loading;
 /// </summary>
 public sealed class LoadedMmu
 {
-    private readonly object _lock = new();
+    private readonly Lock _lock = new();
     private MmuLoadContext? _context;
     private Type? _unitType;
     private int _instances;

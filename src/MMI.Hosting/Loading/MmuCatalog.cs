@@ -25,7 +25,7 @@ public sealed class MmuCatalog : IDisposable
     private readonly TimeSpan _probeBudget;
     private readonly string _shadowRoot;
     private readonly ILogger _logger;
-    private readonly object _scanLock = new();
+    private readonly Lock _scanLock = new();
     private readonly List<FileSystemWatcher> _watchers = [];
     private Dictionary<string, CandidateState> _candidates = new(StringComparer.Ordinal);
     private IReadOnlyList<LoadedMmu> _loaded = [];
@@ -57,9 +57,6 @@ public sealed class MmuCatalog : IDisposable
 
     /// <summary>Packages that are broken or skipped, in path order.</summary>
     public IReadOnlyList<PackageProblem> Problems => Volatile.Read(ref _problems);
-
-    /// <summary>Raised after a scan changed what is loaded.</summary>
-    public event Action? Changed;
 
     /// <summary>The loaded MMU with this description ID, or null.</summary>
     /// <param name="id">The MMU ID.</param>
@@ -107,11 +104,6 @@ public sealed class MmuCatalog : IDisposable
             changed |= ResolveDuplicateIds(seen);
             _candidates = seen;
             Publish(seen);
-            if (changed)
-            {
-                Changed?.Invoke();
-            }
-
             return changed;
         }
     }
@@ -329,7 +321,10 @@ public sealed class MmuCatalog : IDisposable
         var probe = Task.Run(() => (Activator.CreateInstance(type) as IDisposable)?.Dispose());
         try
         {
+            // The scan is synchronous (it runs at start and from timers); the probe only waits for a pool thread.
+#pragma warning disable VSTHRD002
             if (!probe.Wait(budget))
+#pragma warning restore VSTHRD002
             {
                 throw new UnloadableMmuException(PackageProblemCode.ConstructorTimedOut,
                     $"the MMU's constructor did not return within {budget.TotalSeconds:0.###} s when the package was loaded.");

@@ -114,7 +114,7 @@ internal sealed class Registration : IAsyncDisposable
     /// <summary>Stops checking and unregisters (best effort: a register that is gone has nothing to forget).</summary>
     public async ValueTask DisposeAsync()
     {
-        _stop.Cancel();
+        await _stop.CancelAsync().ConfigureAwait(false);
         if (_loop != null)
         {
             await _loop.ConfigureAwait(false);

@@ -59,7 +59,7 @@ public sealed class ThriftServer : IAsyncDisposable
     private readonly ILogger _logger;
     private readonly CancellationTokenSource _stopping = new();
     private readonly Dictionary<TcpClient, Connection> _connections = [];
-    private readonly object _connectionsLock = new();
+    private readonly Lock _connectionsLock = new();
     private TcpListener? _listener;
     private Task? _acceptLoop;
     private Timer? _hangUpCheck;
@@ -149,7 +149,11 @@ public sealed class ThriftServer : IAsyncDisposable
             }
             else
             {
+                // Under the lock, so no connection is tracked after the stop began (TryTrack checks the token under it);
+                // the callbacks it runs only end the accept loop.
+#pragma warning disable VSTHRD103
                 _stopping.Cancel();
+#pragma warning restore VSTHRD103
                 loops = _connections.Values.Select(c => c.Loop).ToArray();
                 foreach (var connection in _connections.Values.Where(c => !c.InCall))
                 {

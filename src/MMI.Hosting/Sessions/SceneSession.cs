@@ -114,7 +114,7 @@ public sealed class SceneSession
 /// </summary>
 internal sealed class AvatarSession
 {
-    private readonly object _sync = new();
+    private readonly Lock _sync = new();
     private readonly Dictionary<string, MmuInstance> _instances = new(StringComparer.Ordinal);
     private bool _closed;
 

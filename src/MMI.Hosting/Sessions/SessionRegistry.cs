@@ -22,7 +22,7 @@ internal enum SessionCreation
 internal sealed class SessionRegistry
 {
     private readonly ConcurrentDictionary<string, SceneSession> _scenes = new(StringComparer.Ordinal);
-    private readonly object _structureLock = new();
+    private readonly Lock _structureLock = new();
 
     public int SceneCount => _scenes.Count;
 

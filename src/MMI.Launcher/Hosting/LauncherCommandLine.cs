@@ -60,16 +60,17 @@ public static class LauncherCommandLine
         var command = new Command("status", "Ask a running register for its adapters, services and MMUs and print the status table.") { register, json };
         command.SetAction(async (parse, token) =>
         {
-            await using var collector = new StatusCollector(Value(parse, register, DefaultRegister));
+            var collector = new StatusCollector(Value(parse, register, DefaultRegister));
+            await using var collectorScope = collector.ConfigureAwait(false);
             try
             {
                 var snapshot = await collector.CollectAsync(token: token).ConfigureAwait(false);
-                Console.Out.Write(parse.GetValue(json) ? StatusTable.RenderJson(snapshot) : StatusTable.Render(snapshot));
+                await Console.Out.WriteAsync(parse.GetValue(json) ? StatusTable.RenderJson(snapshot) : StatusTable.Render(snapshot)).ConfigureAwait(false);
                 return 0;
             }
             catch (MmiConnectionException e)
             {
-                Console.Error.WriteLine($"No register answers at {e.Host}:{e.Port}: {e.Message}");
+                await Console.Error.WriteLineAsync($"No register answers at {e.Host}:{e.Port}: {e.Message}").ConfigureAwait(false);
                 return 1;
             }
         });
@@ -124,13 +125,14 @@ public static class LauncherCommandLine
         }
         catch (System.Net.Sockets.SocketException e)
         {
-            Console.Error.WriteLine($"The register cannot listen on {address.Address}:{address.Port}: {e.Message}");
+            await Console.Error.WriteLineAsync($"The register cannot listen on {address.Address}:{address.Port}: {e.Message}").ConfigureAwait(false);
             return 3;
         }
 
         await using (host.ConfigureAwait(false))
         {
-            await using var collector = new StatusCollector(host.RegisterAddress);
+            var collector = new StatusCollector(host.RegisterAddress);
+            await using var collectorScope = collector.ConfigureAwait(false);
             var printer = new LiveStatusPrinter(Console.Out, inPlace);
             while (!stop.IsCancellationRequested)
             {
@@ -146,15 +148,15 @@ public static class LauncherCommandLine
                 }
                 catch (MmiConnectionException e)
                 {
-                    Console.Error.WriteLine($"The status cannot be read from the register: {e.Message}");
+                    await Console.Error.WriteLineAsync($"The status cannot be read from the register: {e.Message}").ConfigureAwait(false);
                 }
             }
 
-            Console.Out.WriteLine("Stopping every adapter and service …");
+            await Console.Out.WriteLineAsync("Stopping every adapter and service …").ConfigureAwait(false);
             await host.StopAsync().ConfigureAwait(false);
         }
 
-        Console.Out.WriteLine("Stopped.");
+        await Console.Out.WriteLineAsync("Stopped.").ConfigureAwait(false);
         return 0;
     }
 }

@@ -33,7 +33,16 @@ internal enum RegisterRemovalReason
 /// <param name="Entry">The entry's state at the change.</param>
 /// <param name="Reason">Why it was removed; null unless <paramref name="Kind"/> is <see cref="RegisterChangeKind.Removed"/>.</param>
 /// <param name="Detail">A sentence for logs and the status table, e.g. the last liveness error.</param>
-internal sealed record RegisterChange(RegisterChangeKind Kind, RegisteredEntryState Entry, RegisterRemovalReason? Reason, string Detail);
+internal sealed class RegisterChange(RegisterChangeKind Kind, RegisteredEntryState Entry, RegisterRemovalReason? Reason, string Detail) : EventArgs
+{
+    public RegisterChangeKind Kind { get; } = Kind;
+
+    public RegisteredEntryState Entry { get; } = Entry;
+
+    public RegisterRemovalReason? Reason { get; } = Reason;
+
+    public string Detail { get; } = Detail;
+}
 
 /// <summary>One MMU the register offers, with the endpoints of the adapters that can load it.</summary>
 /// <param name="Description">The description the first adapter (in registration order) that lists this ID and name reported.</param>

@@ -63,7 +63,7 @@ internal sealed class RegisterLiveness : IAsyncDisposable
     {
         if (!_stop.IsCancellationRequested)
         {
-            _stop.Cancel();
+            await _stop.CancelAsync().ConfigureAwait(false);
         }
 
         if (_loop != null)

@@ -39,6 +39,8 @@ internal sealed record RegisterOptions
     /// <exception cref="ArgumentOutOfRangeException">A setting is out of range.</exception>
     public void Validate()
     {
+        // The settings are checked as one object; the "parameter" named is the setting that is wrong.
+#pragma warning disable MA0015
         ArgumentNullException.ThrowIfNull(Endpoint, nameof(Endpoint));
         Positive(LivenessInterval, nameof(LivenessInterval));
         Positive(CallTimeout, nameof(CallTimeout));
@@ -60,5 +62,6 @@ internal sealed record RegisterOptions
                 throw new ArgumentOutOfRangeException(name, value, $"{name} must be positive and at most {int.MaxValue} ms.");
             }
         }
+#pragma warning restore MA0015
     }
 }

@@ -29,7 +29,7 @@ internal sealed class RegisterService : MMIRegisterService.IAsync, IDisposable
     private readonly ThriftClientOptions _clientOptions;
     private readonly ILogger _logger;
     private readonly TimeProvider _time;
-    private readonly object _lock = new();
+    private readonly Lock _lock = new();
 
     // Registration order is kept so lists and the status table do not reshuffle.
     private readonly OrderedDictionary<RegisterEntryKey, RegisteredEntry> _adapters = new();

@@ -66,7 +66,7 @@ internal sealed record RegisteredEntryState(
 internal sealed class RegisteredEntry : IDisposable
 {
     private static readonly string[] IdempotentServiceMethods = ["GetStatus", "GetDescription"];
-    private readonly object _lock = new();
+    private readonly Lock _lock = new();
     private readonly MMIAdapterClient? _adapterClient;
     private readonly ThriftServiceClient<MMIServiceBase.IAsync, MMIServiceBase.Client>? _serviceClient;
     private MAdapterDescription? _adapter;

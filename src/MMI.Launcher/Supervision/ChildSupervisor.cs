@@ -21,7 +21,7 @@ internal sealed class ChildSupervisor : IAsyncDisposable
     private readonly ILogger _logger;
     private readonly Queue<string> _tail = new();
     private readonly Queue<DateTime> _failures = new();
-    private readonly object _lock = new();
+    private readonly Lock _lock = new();
     private readonly CancellationTokenSource _stopping = new();
     private Process? _process;
     private StreamWriter? _log;
@@ -93,9 +93,6 @@ internal sealed class ChildSupervisor : IAsyncDisposable
             }
         }
     }
-
-    /// <summary>Raised on every state change.</summary>
-    public event Action<ChildSupervisor>? Changed;
 
     public void Start() => _loop = Task.Run(SuperviseAsync);
 
@@ -311,7 +308,6 @@ internal sealed class ChildSupervisor : IAsyncDisposable
     private void SetState(ChildState state)
     {
         State = state;
-        Changed?.Invoke(this);
     }
 
     /// <summary>Stops the child: SIGTERM, then kill (with its whole process tree) after the stop timeout.</summary>
@@ -322,7 +318,7 @@ internal sealed class ChildSupervisor : IAsyncDisposable
             return;
         }
 
-        _stopping.Cancel();
+        await _stopping.CancelAsync().ConfigureAwait(false);
         Process? process;
         lock (_lock)
         {

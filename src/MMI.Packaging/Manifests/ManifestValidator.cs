@@ -410,6 +410,6 @@ public static partial class ManifestValidator
         found.Add(new ManifestDiagnostic(ManifestSeverity.Warning, rule, field, message));
 
     // prefix = internet domain (at least two labels) or e-mail address at such a domain; Name may hold inner spaces.
-    [GeneratedRegex(@"^(?<prefix>(?:[^@\s:/]+@)?[A-Za-z0-9](?:[A-Za-z0-9-]*[A-Za-z0-9])?(?:\.[A-Za-z0-9](?:[A-Za-z0-9-]*[A-Za-z0-9])?)+):(?<name>[^/:\s](?:[^/:]*[^/:\s])?)/(?<version>[^/\s]+)$")]
+    [GeneratedRegex(@"^(?<prefix>(?:[^@\s:/]+@)?[A-Za-z0-9](?:[A-Za-z0-9-]*[A-Za-z0-9])?(?:\.[A-Za-z0-9](?:[A-Za-z0-9-]*[A-Za-z0-9])?)+):(?<name>[^/:\s](?:[^/:]*[^/:\s])?)/(?<version>[^/\s]+)$", RegexOptions.None, matchTimeoutMilliseconds: 1000)]
     private static partial Regex RecommendedId();
 }

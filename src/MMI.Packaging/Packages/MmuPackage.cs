@@ -290,7 +290,7 @@ public sealed class MmuPackage
     {
         var entries = new List<Entry>();
         var prefix = folder.EndsWith(Path.DirectorySeparatorChar) ? folder : folder + Path.DirectorySeparatorChar;
-        var options = new EnumerationOptions { RecurseSubdirectories = true, AttributesToSkip = 0, IgnoreInaccessible = false };
+        var options = new EnumerationOptions { RecurseSubdirectories = true, AttributesToSkip = FileAttributes.None, IgnoreInaccessible = false };
         foreach (var info in new DirectoryInfo(folder).EnumerateFileSystemInfos("*", options))
         {
             if (info.LinkTarget is not null)

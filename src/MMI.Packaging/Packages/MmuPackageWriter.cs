@@ -100,7 +100,7 @@ public static class MmuPackageWriter
     private static List<(string Name, string? Location)> List(string folder, string prefix)
     {
         var entries = new List<(string Name, string? Location)>();
-        var options = new EnumerationOptions { RecurseSubdirectories = true, AttributesToSkip = 0, IgnoreInaccessible = false, ReturnSpecialDirectories = false };
+        var options = new EnumerationOptions { RecurseSubdirectories = true, AttributesToSkip = System.IO.FileAttributes.None, IgnoreInaccessible = false, ReturnSpecialDirectories = false };
         foreach (var info in new DirectoryInfo(folder).EnumerateFileSystemInfos("*", options))
         {
             var relative = Path.GetRelativePath(folder, info.FullName).Replace(Path.DirectorySeparatorChar, '/');

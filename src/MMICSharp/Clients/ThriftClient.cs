@@ -207,7 +207,10 @@ public abstract class ThriftClient<TClient> : IAsyncDisposable, IDisposable
     private Task EnterAsync(CancellationToken cancellationToken)
     {
         ObjectDisposedException.ThrowIf(_disposed, this);
+        // Wait(0) never blocks: it takes the gate when it is free, so the common uncontended call stays synchronous.
+#pragma warning disable VSTHRD103
         if (_gate.Wait(0))
+#pragma warning restore VSTHRD103
         {
             return Task.CompletedTask;
         }
@@ -222,9 +225,9 @@ public abstract class ThriftClient<TClient> : IAsyncDisposable, IDisposable
         {
             await _gate.WaitAsync(wait.Token).ConfigureAwait(false);
         }
-        catch (OperationCanceledException) when (_disposed && !cancellationToken.IsCancellationRequested)
+        catch (OperationCanceledException cancelled) when (_disposed && !cancellationToken.IsCancellationRequested)
         {
-            throw new ObjectDisposedException(GetType().FullName);
+            throw new ObjectDisposedException(GetType().FullName, cancelled);
         }
 
         if (_disposed)
@@ -289,9 +292,9 @@ public abstract class ThriftClient<TClient> : IAsyncDisposable, IDisposable
         {
             throw;
         }
-        catch (OperationCanceledException) when (_disposed)
+        catch (OperationCanceledException cancelled) when (_disposed)
         {
-            throw new ObjectDisposedException(GetType().FullName);
+            throw new ObjectDisposedException(GetType().FullName, cancelled);
         }
         catch (OperationCanceledException exception)
         {
@@ -343,7 +346,7 @@ public abstract class ThriftClient<TClient> : IAsyncDisposable, IDisposable
             DropConnection();
             if (_disposed)
             {
-                throw new ObjectDisposedException(GetType().FullName);
+                throw new ObjectDisposedException(GetType().FullName, exception);
             }
 
             if (cancellationToken.IsCancellationRequested)
@@ -370,9 +373,12 @@ public abstract class ThriftClient<TClient> : IAsyncDisposable, IDisposable
         }
         finally
         {
-            // Disposing the registrations waits for a running callback, so no abort can hit a later call's connection.
+            // Disposing the registrations waits for a running callback, so no abort can hit a later call's connection; the
+            // callbacks only cancel a token, so the wait is short and asynchronous disposal would add nothing.
+#pragma warning disable VSTHRD103
             caller.Dispose();
             abort.Dispose();
+#pragma warning restore VSTHRD103
             if (!deadline.TryReset())
             {
                 deadline.Dispose();

@@ -37,14 +37,15 @@ public sealed class ThriftServiceClient<TService, TClient> : ThriftClient<TClien
     /// <param name="create">Builds the generated client on a connection's protocol, e.g. <c>p =&gt; new MInverseKinematicsService.Client(p)</c>.</param>
     /// <param name="options">Timeouts and retry policy; <see cref="ThriftClientOptions.Default"/> when null.</param>
     /// <param name="idempotentMethods">IDL names of the methods that only read state and may be repeated (<see cref="ThriftClientOptions.RetryIdempotentCalls"/>); none when null.</param>
-    /// <exception cref="ArgumentException"><typeparamref name="TService"/> is not an interface, or the address or options are invalid.</exception>
+    /// <exception cref="NotSupportedException"><typeparamref name="TService"/> is not an interface.</exception>
+    /// <exception cref="ArgumentException">The address or options are invalid.</exception>
     public ThriftServiceClient(MIPAddress address, Func<TProtocol, TClient> create, ThriftClientOptions? options = null,
         IEnumerable<string>? idempotentMethods = null)
         : base(address, create, options)
     {
         if (!typeof(TService).IsInterface)
         {
-            throw new ArgumentException($"{typeof(TService)} is not an interface; pass the service's generated IAsync interface.");
+            throw new NotSupportedException($"{typeof(TService)} is not an interface; pass the service's generated IAsync interface.");
         }
 
         _idempotent = new HashSet<string>(idempotentMethods ?? Array.Empty<string>(), StringComparer.Ordinal);

@@ -18,7 +18,7 @@ namespace MMICSharp.Common;
 /// </remarks>
 public class MMIScene : MSceneAccess.Iface
 {
-    private readonly object _gate = new();
+    private readonly Lock _gate = new();
     private readonly Dictionary<string, MSceneObject> _objects = new(StringComparer.Ordinal);
     private readonly List<string> _objectOrder = new();
     private readonly Dictionary<string, MAvatar> _avatars = new(StringComparer.Ordinal);

@@ -113,7 +113,10 @@ public class MMUBase : IMotionModelUnitDev
 
     /// <summary>Stops the running instruction. The default does nothing and reports success.</summary>
     /// <param name="instructionID">The instruction to abort; null for whatever runs.</param>
+    // MOSIM's MMUBase declares this default, and MMU sources call Abort() without an argument.
+#pragma warning disable MA0061
     public virtual MBoolResponse Abort(string? instructionID = null)
+#pragma warning restore MA0061
     {
         return new MBoolResponse(true);
     }

@@ -23,7 +23,7 @@ public sealed class ServiceAccess : IServiceAccess, IDisposable
 
     private readonly MIPAddress _registerAddress;
     private readonly string _sessionId;
-    private readonly object _gate = new();
+    private readonly Lock _gate = new();
     private readonly Dictionary<string, object> _services = new(StringComparer.Ordinal);
     private readonly List<IDisposable> _clients = new();
     private List<MServiceDescription>? _registered;

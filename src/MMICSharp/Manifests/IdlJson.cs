@@ -171,12 +171,12 @@ internal static partial class IdlJson
         : typeName.Contains("Dictionary`2", StringComparison.Ordinal) ? "an object { ... } of string values"
         : $"an object {{ ... }} ({typeName[(typeName.LastIndexOf('.') + 1)..]})";
 
-    [GeneratedRegex(@"^Error converting value (?<value>.+) to type '(?<type>[^']+)'")]
+    [GeneratedRegex(@"^Error converting value (?<value>.+) to type '(?<type>[^']+)'", RegexOptions.None, matchTimeoutMilliseconds: 1000)]
     private static partial Regex ConvertingValue();
 
-    [GeneratedRegex(@"^Cannot deserialize the current JSON (?<found>object|array).* into type '(?<type>[^']+)'", RegexOptions.Singleline)]
+    [GeneratedRegex(@"^Cannot deserialize the current JSON (?<found>object|array).* into type '(?<type>[^']+)'", RegexOptions.Singleline, matchTimeoutMilliseconds: 1000)]
     private static partial Regex WrongShape();
 
-    [GeneratedRegex(@"\s*(Path '[^']*'[,.]?)?\s*(line \d+, position \d+\.?)?\s*$")]
+    [GeneratedRegex(@"\s*(Path '[^']*'[,.]?)?\s*(line \d+, position \d+\.?)?\s*$", RegexOptions.ExplicitCapture, matchTimeoutMilliseconds: 1000)]
     private static partial Regex PositionSuffix();
 }

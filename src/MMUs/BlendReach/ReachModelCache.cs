@@ -25,7 +25,7 @@ internal sealed class ReachModelCache
 
     private static readonly Lazy<string> DefaultAvatarKey = new(() => ProportionsKey(DefaultAvatar.Create()));
 
-    private readonly object _gate = new();
+    private readonly Lock _gate = new();
     private readonly LinkedList<(string Key, Lazy<ReachModel> Model)> _entries = new();
     private int _hits;
     private int _misses;

@@ -40,7 +40,7 @@ internal static class ReachDriver
         var id = avatar.AvatarID;
         var instruction = new MInstruction(Guid.NewGuid().ToString(), "reach", "Pose/Reach")
         {
-            Properties = new Dictionary<string, string>(properties ?? new Dictionary<string, string>())
+            Properties = new Dictionary<string, string>(properties ?? new Dictionary<string, string>(StringComparer.Ordinal), StringComparer.Ordinal)
             {
                 ["TargetPosition"] = string.Create(CultureInfo.InvariantCulture, $"{target.X:R},{target.Y:R},{target.Z:R}"),
                 ["Hand"] = left ? "Left" : "Right",

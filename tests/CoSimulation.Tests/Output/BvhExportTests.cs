@@ -76,16 +76,16 @@ public class BvhExportTests
         // What Blender's importer parses: HIERARCHY, ROOT, JOINT, End Site, OFFSET, CHANNELS, MOTION, Frames, Frame Time.
         Assert.Equal("HIERARCHY", lines[0]);
         Assert.Equal("ROOT Root", lines[1]);
-        Assert.Contains("MOTION", lines);
-        Assert.Contains("Frames: 30", lines);
+        Assert.Contains("MOTION", lines, StringComparer.Ordinal);
+        Assert.Contains("Frames: 30", lines, StringComparer.Ordinal);
         var frameTimeLine = lines.Single(l => l.StartsWith("Frame Time:", StringComparison.Ordinal));
         Assert.Equal(1 / 30.0, double.Parse(frameTimeLine["Frame Time:".Length..], CultureInfo.InvariantCulture), 1e-9);
-        Assert.Contains(lines, l => l == "End Site");
-        Assert.Contains("CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation", lines);
+        Assert.Contains(lines, l => string.Equals(l, "End Site", StringComparison.Ordinal));
+        Assert.Contains("CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation", lines, StringComparer.Ordinal);
 
         // Every joint of the skeleton that moves is a BVH joint of the same name; tips are End Sites.
         var document = BvhReader.Parse(text);
-        var names = document.Joints.Select(j => j.Name).ToHashSet();
+        var names = document.Joints.Select(j => j.Name).ToHashSet(StringComparer.Ordinal);
         foreach (var joint in recording.Avatar.ZeroPosture.Joints.Where(j => j.Channels is { Count: > 0 }))
         {
             Assert.Contains(joint.ID, names);

@@ -34,11 +34,11 @@ public class CsvAndEventsTests
         Assert.Equal("frame", header[0]);
         Assert.Equal("time", header[1]);
         Assert.Equal(2 + recording.Frames[0].PostureData.Count, header.Length);
-        Assert.Equal(JointChannelCsv.ColumnNames(recording.Avatar), header);
+        Assert.Equal(JointChannelCsv.ColumnNames(recording.Avatar), header, StringComparer.Ordinal);
         Assert.Equal(["Root.Tx", "Root.Ty", "Root.Tz", "Root.Qw", "Root.Qx", "Root.Qy", "Root.Qz", "PelvisCenter.Tx"], header[2..10]);
-        Assert.Contains("C4C5Joint.Qw", header);
-        Assert.Contains("C4C5Joint.Qx", header);
-        Assert.Contains("RightShoulder.Qz", header);
+        Assert.Contains("C4C5Joint.Qw", header, StringComparer.Ordinal);
+        Assert.Contains("C4C5Joint.Qx", header, StringComparer.Ordinal);
+        Assert.Contains("RightShoulder.Qz", header, StringComparer.Ordinal);
         Assert.DoesNotContain(header, h => h.StartsWith("HeadTip.", StringComparison.Ordinal));
 
         var rows = 0;
@@ -83,11 +83,11 @@ public class CsvAndEventsTests
         var parsed = lines.Select(l => JsonDocument.Parse(l).RootElement).ToList();
         foreach (var e in parsed)
         {
-            Assert.Equal(["frame", "time", "avatar", "instruction", "mmu", "event", "name"], e.EnumerateObject().Select(p => p.Name));
+            Assert.Equal(["frame", "time", "avatar", "instruction", "mmu", "event", "name"], e.EnumerateObject().Select(p => p.Name), StringComparer.Ordinal);
         }
 
         Assert.Equal([1, 1, 5, 9], parsed.Select(e => e.GetProperty("frame").GetInt32()));
-        Assert.Equal(["a", "b", "b", "a"], parsed.Select(e => e.GetProperty("avatar").GetString()));
+        Assert.Equal(["a", "b", "b", "a"], parsed.Select(e => e.GetProperty("avatar").GetString()), StringComparer.Ordinal);
         Assert.Equal("reach \"done\"", parsed[3].GetProperty("name").GetString());
         Assert.Equal(0.3, parsed[3].GetProperty("time").GetDouble());
     }
@@ -104,7 +104,7 @@ public class CsvAndEventsTests
         Assert.Equal(Path.Combine(folder, "demo.html"), files.Html);
         Assert.Equal(
             ["demo.bvh", "demo.csv", "demo.scene_b.bvh", "demo.scene_b.csv", "demo.events.jsonl", "demo.html"],
-            files.All.Select(Path.GetFileName));
+            files.All.Select(Path.GetFileName), StringComparer.Ordinal);
         Assert.All(files.All, f => Assert.True(File.Exists(f), f));
         Assert.Equal(6, Directory.GetFiles(folder).Length);
     }

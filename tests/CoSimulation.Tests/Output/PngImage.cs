@@ -45,7 +45,7 @@ internal sealed class PngImage
             var length = BinaryPrimitives.ReadInt32BigEndian(bytes.AsSpan(pos));
             var type = System.Text.Encoding.ASCII.GetString(bytes, pos + 4, 4);
             var chunk = bytes.AsSpan(pos + 8, length);
-            if (type == "IHDR")
+            if (string.Equals(type, "IHDR", StringComparison.Ordinal))
             {
                 width = BinaryPrimitives.ReadInt32BigEndian(chunk);
                 height = BinaryPrimitives.ReadInt32BigEndian(chunk[4..]);
@@ -53,11 +53,11 @@ internal sealed class PngImage
                 colourType = chunk[9];
                 interlace = chunk[12];
             }
-            else if (type == "IDAT")
+            else if (string.Equals(type, "IDAT", StringComparison.Ordinal))
             {
                 idat.Write(chunk);
             }
-            else if (type == "IEND")
+            else if (string.Equals(type, "IEND", StringComparison.Ordinal))
             {
                 break;
             }

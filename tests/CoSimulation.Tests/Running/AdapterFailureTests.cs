@@ -38,7 +38,7 @@ public sealed class AdapterFailureTests(AdapterFailureFixture environment, Xunit
         var recording = Assert.Single(result.Recordings);
         Assert.Equal(12, recording.Frames.Count);
         Assert.Equal(11, result.Frames);
-        Assert.Equal(["start", "ready"], recording.Events.Select(e => e.Type));
+        Assert.Equal(["start", "ready"], recording.Events.Select(e => e.Type), StringComparer.Ordinal);
 
         // The launcher restarts the adapter; a new run works again (once the register no longer lists the dead
         // adapter's registration, which its liveness check removes).

@@ -48,8 +48,8 @@ public sealed class BlendingAtBoundariesTests(BlendingFixture environment) : ICl
         Assert.True(result.Succeeded, result.Error);
         var recording = result.Recordings[0];
         var layout = new PostureLayout(recording.Avatar);
-        var nodEnd = recording.Events.Single(e => e.InstructionId == "nod-1" && e.Type == "end").Frame;
-        var reachEnd = recording.Events.Single(e => e.InstructionId == "reach-1" && e.Type == "end").Frame;
+        var nodEnd = recording.Events.Single(e => string.Equals(e.InstructionId, "nod-1", StringComparison.Ordinal) && string.Equals(e.Type, "end", StringComparison.Ordinal)).Frame;
+        var reachEnd = recording.Events.Single(e => string.Equals(e.InstructionId, "reach-1", StringComparison.Ordinal) && string.Equals(e.Type, "end", StringComparison.Ordinal)).Frame;
         Assert.True(nodEnd < reachEnd);
         var shoulder = layout.Joints.Single(j => j.Type == MMIStandard.MJointType.RightShoulder);
         // The arm is still moving or holding by the reach after the nod ended: not back at the zero posture.

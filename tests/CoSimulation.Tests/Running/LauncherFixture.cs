@@ -45,7 +45,7 @@ public abstract class LauncherFixture : IAsyncLifetime
         await using var register = new MMIRegisterServiceClient(Host.RegisterAddress);
         await Eventually.HoldsAsync(async () =>
         {
-            var ids = (await register.GetAvailableMMUs("")).Keys.Select(k => k.ID).ToHashSet();
+            var ids = (await register.GetAvailableMMUs("")).Keys.Select(k => k.ID).ToHashSet(StringComparer.Ordinal);
             return ids.Contains("mmi.net:NodAndShake/1.0") && ids.Contains("mmi.net:BlendReach/1.0");
         }, timeout, "the register offers both bundled MMUs");
     }

@@ -30,7 +30,7 @@ public sealed class SampleScenarioRunTests(SampleRunsFixture environment, Xunit.
         Assert.Equal(["nod-1:start", "nod-1:ready", "nod-1:end"], Events(result));
         // 80° at 120°/s = 0.667 s: the end comes in frame 20 at 30 Hz, and the run stops there.
         Assert.Equal(20, result.Frames);
-        var end = result.Recordings[0].Events.Single(e => e.Type == "end");
+        var end = result.Recordings[0].Events.Single(e => string.Equals(e.Type, "end", StringComparison.Ordinal));
         Assert.Equal(20, end.Frame);
         Assert.Equal(20 / 30.0, end.Time, 9);
         Assert.Equal("mmi.net:NodAndShake/1.0", end.MmuId);
@@ -83,7 +83,7 @@ public sealed class SampleScenarioRunTests(SampleRunsFixture environment, Xunit.
         Assert.True(result.Succeeded, result.Error);
         Assert.Equal(["reach-1:start", "reach-1:stroke_end", "reach-1:end", "nod-1:start", "nod-1:ready", "nod-1:end"], Events(result));
         var events = result.Recordings[0].Events;
-        Assert.Equal(events.Single(e => e.InstructionId == "reach-1" && e.Type == "end").Frame + 1, events.Single(e => e.InstructionId == "nod-1" && e.Type == "start").Frame);
+        Assert.Equal(events.Single(e => string.Equals(e.InstructionId, "reach-1", StringComparison.Ordinal) && string.Equals(e.Type, "end", StringComparison.Ordinal)).Frame + 1, events.Single(e => string.Equals(e.InstructionId, "nod-1", StringComparison.Ordinal) && string.Equals(e.Type, "start", StringComparison.Ordinal)).Frame);
     }
 
     [Fact]
@@ -103,8 +103,8 @@ public sealed class SampleScenarioRunTests(SampleRunsFixture environment, Xunit.
         Assert.True(result.Succeeded, result.Error);
         Assert.Equal(["reach-1:start", "nod-1:start", "nod-1:ready", "nod-1:end", "reach-1:stroke_end", "reach-1:end"], Events(result));
         var events = result.Recordings[0].Events;
-        var nodStart = events.Single(e => e.InstructionId == "nod-1" && e.Type == "start");
-        var reachEnd = events.Single(e => e.InstructionId == "reach-1" && e.Type == "end");
+        var nodStart = events.Single(e => string.Equals(e.InstructionId, "nod-1", StringComparison.Ordinal) && string.Equals(e.Type, "start", StringComparison.Ordinal));
+        var reachEnd = events.Single(e => string.Equals(e.InstructionId, "reach-1", StringComparison.Ordinal) && string.Equals(e.Type, "end", StringComparison.Ordinal));
         Assert.True(nodStart.Frame < reachEnd.Frame, "the nod starts while the reach runs");
         Assert.Equal(8, nodStart.Frame); // reach-1:start at the end of frame 1 (1/30 s) + 0.2 s = 7/30 s, the begin of frame 8.
 
@@ -191,9 +191,9 @@ public sealed class SampleScenarioRunTests(SampleRunsFixture environment, Xunit.
             """, "two.json");
         var result = await ScenarioRunner.RunAsync(scenario, environment.Register);
         Assert.True(result.Succeeded, result.Error);
-        Assert.Equal(["a", "b"], result.Recordings.Select(r => r.AvatarId));
-        Assert.Equal(["nod-a"], result.Recordings[0].Events.Select(e => e.InstructionId).Distinct());
-        Assert.Equal(["shake-b"], result.Recordings[1].Events.Select(e => e.InstructionId).Distinct());
+        Assert.Equal(["a", "b"], result.Recordings.Select(r => r.AvatarId), StringComparer.Ordinal);
+        Assert.Equal(["nod-a"], result.Recordings[0].Events.Select(e => e.InstructionId).Distinct(StringComparer.Ordinal), StringComparer.Ordinal);
+        Assert.Equal(["shake-b"], result.Recordings[1].Events.Select(e => e.InstructionId).Distinct(StringComparer.Ordinal), StringComparer.Ordinal);
         var skeleton = new IntermediateSkeleton();
         skeleton.InitializeAnthropometry(result.Recordings[1].Avatar);
         skeleton.SetChannelData(result.Recordings[1].Frames[0]);

@@ -70,7 +70,7 @@ public sealed class ScriptedAdapterTests : IAsyncLifetime
         Assert.Equal($"instruction j-1 (MMU test:Scripted/1.0 at 127.0.0.1:{adapter.Address.Port}) failed at frame 3: the MMU raised an exception event: scripted failure", result.Error);
         Assert.Equal(3, result.Frames);
         Assert.Equal(4, result.Recordings[0].Frames.Count);
-        Assert.Equal(["start", "exception"], result.Recordings[0].Events.Select(e => e.Type));
+        Assert.Equal(["start", "exception"], result.Recordings[0].Events.Select(e => e.Type), StringComparer.Ordinal);
         Assert.Single(adapter.ClosedSessions);
     }
 
@@ -114,12 +114,12 @@ public sealed class ScriptedAdapterTests : IAsyncLifetime
             """, """ "avatars": [ { "id": "a" }, { "id": "b" }, { "id": "c" } ], """), _register.Address);
         Assert.True(result.Succeeded, result.Error);
         var ordered = new[] { first, second }.OrderBy(a => $"127.0.0.1:{a.Address.Port}", StringComparer.Ordinal).ToArray();
-        Assert.Equal(["a", "c"], ordered[0].Calls.Where(c => c.StartsWith("CreateSession", StringComparison.Ordinal)).Select(c => c.Split(':')[^1]));
-        Assert.Equal(["b"], ordered[1].Calls.Where(c => c.StartsWith("CreateSession", StringComparison.Ordinal)).Select(c => c.Split(':')[^1]));
+        Assert.Equal(["a", "c"], ordered[0].Calls.Where(c => c.StartsWith("CreateSession", StringComparison.Ordinal)).Select(c => c.Split(':')[^1]), StringComparer.Ordinal);
+        Assert.Equal(["b"], ordered[1].Calls.Where(c => c.StartsWith("CreateSession", StringComparison.Ordinal)).Select(c => c.Split(':')[^1]), StringComparer.Ordinal);
         Assert.Equal(2, ordered[0].ClosedSessions.Count);
         Assert.Single(ordered[1].ClosedSessions);
         // One scene ID for the run: every session is "<scene>:<avatar>" with the same scene.
-        var scenes = ordered.SelectMany(a => a.ClosedSessions).Select(s => s[..s.LastIndexOf(':')]).Distinct();
+        var scenes = ordered.SelectMany(a => a.ClosedSessions).Select(s => s[..s.LastIndexOf(':')]).Distinct(StringComparer.Ordinal);
         Assert.Single(scenes);
     }
 
@@ -156,7 +156,7 @@ public sealed class ScriptedAdapterTests : IAsyncLifetime
             """, """ "priorities": { "Test/Scripted": 0, "Test/Whole": 1 }, """), _register.Address);
         Assert.True(result.Succeeded, result.Error);
         var recording = result.Recordings[0];
-        Assert.Equal(8, recording.Events.Single(e => e.InstructionId == "neck" && e.Type == "start").Frame);
+        Assert.Equal(8, recording.Events.Single(e => string.Equals(e.InstructionId, "neck", StringComparison.Ordinal) && string.Equals(e.Type, "start", StringComparison.Ordinal)).Frame);
         var layout = new PostureLayout(recording.Avatar);
         var zero = recording.Frames[0].PostureData;
         double Turn(MJointType type, int frame)

@@ -48,7 +48,7 @@ public sealed class ScenarioParsingTests
         Assert.Equal(0.7071, scenario.Avatars[0].Rotation.Y, 4);
         Assert.Equal(1, scenario.Avatars[1].Rotation.W);
         var box = Assert.Single(scenario.SceneObjects);
-        Assert.Equal(new Dictionary<string, string> { ["mass"] = "2.5", ["fragile"] = "true", ["colour"] = "red" }, box.Properties);
+        Assert.Equal(new Dictionary<string, string>(StringComparer.Ordinal) { ["mass"] = "2.5", ["fragile"] = "true", ["colour"] = "red" }, box.Properties);
         var reach = scenario.Instructions[0];
         var constraint = Assert.Single(reach.Constraints);
         Assert.Equal("reach-1:constraint-1", constraint.ID);

@@ -42,7 +42,7 @@ public sealed class SchemaTests
     public void The_samples_are_the_ones_the_issue_asks_for()
     {
         Assert.Equal(["demo.json", "nod-while-reaching.json", "nod.json", "reach-then-nod.json", "reach.json", "shake.json", "unreachable.json"],
-            Directory.GetFiles(Path.Combine(RepositoryPaths.Root, "samples", "scenarios"), "*.json").Select(Path.GetFileName).Order(StringComparer.Ordinal));
+            Directory.GetFiles(Path.Combine(RepositoryPaths.Root, "samples", "scenarios"), "*.json").Select(Path.GetFileName).Order(StringComparer.Ordinal), StringComparer.Ordinal);
     }
 
     [Theory]

@@ -8,7 +8,7 @@ public sealed class PrivateDependencyMMU : MMUBase
 {
     public override Dictionary<string, string> ExecuteFunction(string name, Dictionary<string, string> parameters) => name switch
     {
-        "greet" => new()
+        "greet" => new(StringComparer.Ordinal)
         {
             ["greeting"] = Greeter.Greet(parameters.GetValueOrDefault("name", "world")),
             ["csvHelper"] = typeof(CsvHelper.CsvReader).Assembly.GetName().Version!.ToString(),

@@ -46,7 +46,7 @@ public sealed class ScriptedMMU : MMUBase
         var properties = instruction.Properties ?? [];
         if (properties.ContainsKey("ThrowInAssign"))
         {
-            throw new ArgumentException("scripted AssignInstruction failure");
+            throw new ArgumentException("scripted AssignInstruction failure", nameof(instruction));
         }
 
         _instruction = instruction;
@@ -127,35 +127,35 @@ public sealed class ScriptedMMU : MMUBase
         switch (name)
         {
             case "echo":
-                return new Dictionary<string, string>(parameters);
+                return new Dictionary<string, string>(parameters, StringComparer.Ordinal);
             case "throw":
                 throw new NotSupportedException("scripted ExecuteFunction failure");
             case "sleep":
                 Thread.Sleep(Int(parameters, "ms", 0));
-                return new() { ["slept"] = "true" };
+                return new(StringComparer.Ordinal) { ["slept"] = "true" };
             case "waitForFile":
-                return new() { ["released"] = WaitForFile(parameters["path"]).ToString() };
+                return new(StringComparer.Ordinal) { ["released"] = WaitForFile(parameters["path"]).ToString() };
             case "mutateScene":
                 // What a careless MMU does: change the object it was handed.
                 var target = SceneAccess.GetSceneObjectByID(parameters["id"]);
                 target.Transform.Position.X += 100;
                 target.Name = "mutated";
-                return new() { ["x"] = target.Transform.Position.X.ToString(CultureInfo.InvariantCulture) };
+                return new(StringComparer.Ordinal) { ["x"] = target.Transform.Position.X.ToString(CultureInfo.InvariantCulture) };
             case "readScene":
                 var read = SceneAccess.GetSceneObjectByID(parameters["id"]);
-                return new() { ["x"] = read.Transform.Position.X.ToString(CultureInfo.InvariantCulture), ["name"] = read.Name };
+                return new(StringComparer.Ordinal) { ["x"] = read.Transform.Position.X.ToString(CultureInfo.InvariantCulture), ["name"] = read.Name };
             case "log":
                 MMICSharp.Adapter.Logger.Log(Enum.Parse<MMICSharp.Adapter.Log_level>(parameters["level"]), parameters["text"]);
-                return new() { ["logged"] = "true" };
+                return new(StringComparer.Ordinal) { ["logged"] = "true" };
             case "describe":
-                return new()
+                return new(StringComparer.Ordinal)
                 {
                     ["id"] = ID,
                     ["name"] = Name,
                     ["step"] = _step.ToString(CultureInfo.InvariantCulture),
                     ["doSteps"] = Volatile.Read(ref _doSteps).ToString(CultureInfo.InvariantCulture),
                     ["sceneObjects"] = SceneAccess.GetSceneObjects().Count.ToString(CultureInfo.InvariantCulture),
-                    ["sceneObjectNames"] = string.Join(",", SceneAccess.GetSceneObjects().Select(o => o.Name).Order()),
+                    ["sceneObjectNames"] = string.Join(",", SceneAccess.GetSceneObjects().Select(o => o.Name).Order(StringComparer.Ordinal)),
                     ["skeleton"] = SkeletonAccess?.GetType().Name ?? "none",
                     ["avatar"] = AvatarDescription?.AvatarID ?? "none",
                     ["serviceAccess"] = ServiceAccess.GetType().Name,

@@ -8,7 +8,7 @@ public sealed class UsesLibV1MMU : MMUBase
 {
     public override Dictionary<string, string> ExecuteFunction(string name, Dictionary<string, string> parameters) => name switch
     {
-        "libVersion" => new()
+        "libVersion" => new(StringComparer.Ordinal)
         {
             ["text"] = LibraryVersion.Text,
             ["assemblyVersion"] = typeof(LibraryVersion).Assembly.GetName().Version!.ToString(),

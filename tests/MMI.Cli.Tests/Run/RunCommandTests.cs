@@ -21,7 +21,7 @@ public sealed class RunCommandTests
 
         var lines = output.ToString().Split('\n', StringSplitOptions.RemoveEmptyEntries);
         // Seconds 0, 1 (frame 30), the change at frame 45, second 3 (frame 90).
-        Assert.Equal(["frame 0/300", "frame 30/300", "frame 45/300", "frame 60/300", "frame 90/300"], lines.Select(l => l[..l.IndexOf("  ", StringComparison.Ordinal)]));
+        Assert.Equal(["frame 0/300", "frame 30/300", "frame 45/300", "frame 60/300", "frame 90/300"], lines.Select(l => l[..l.IndexOf("  ", StringComparison.Ordinal)]), StringComparer.Ordinal);
         Assert.Contains("running: nod, reach", lines[2]);
         Assert.DoesNotContain('\u001b', output.ToString());
     }

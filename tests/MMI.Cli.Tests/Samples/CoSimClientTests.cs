@@ -26,7 +26,7 @@ public sealed class CoSimClientTests
         await WaitForNodAndShakeAsync(host.RegisterAddress, TimeSpan.FromSeconds(40));
 
         var client = RepositoryPaths.BuiltExecutable("samples/CoSimClient", "cosim-client");
-        var start = new ProcessStartInfo("dotnet") { RedirectStandardOutput = true, RedirectStandardError = true };
+        var start = new ProcessStartInfo("dotnet") { UseShellExecute = false, RedirectStandardOutput = true, RedirectStandardError = true };
         foreach (var arg in new[] { client, "--register", $"{host.RegisterAddress.Address}:{host.RegisterAddress.Port}" })
         {
             start.ArgumentList.Add(arg);
@@ -54,13 +54,13 @@ public sealed class CoSimClientTests
         Assert.EndsWith("end", frames[^1]);
         Assert.Equal("end", lines[^1]);
         // The neck moved: not every frame prints the same angles.
-        Assert.True(frames.Select(f => f[f.IndexOf("neck", StringComparison.Ordinal)..].Replace("end", "").Replace("start", "").Replace("ready", "").Trim()).Distinct().Count() > 3);
+        Assert.True(frames.Select(f => f[f.IndexOf("neck", StringComparison.Ordinal)..].Replace("end", "").Replace("start", "").Replace("ready", "").Trim()).Distinct(StringComparer.Ordinal).Count() > 3);
     }
 
     private static async Task WaitForNodAndShakeAsync(MIPAddress address, TimeSpan timeout)
     {
         await using var register = new MMIRegisterServiceClient(address);
-        await Eventually.HoldsAsync(async () => (await register.GetAvailableMMUs("")).Keys.Any(d => d.ID == "mmi.net:NodAndShake/1.0"), timeout,
+        await Eventually.HoldsAsync(async () => (await register.GetAvailableMMUs("")).Keys.Any(d => string.Equals(d.ID, "mmi.net:NodAndShake/1.0", StringComparison.Ordinal)), timeout,
             "the register offers NodAndShake");
     }
 }

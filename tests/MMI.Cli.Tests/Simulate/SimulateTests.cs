@@ -10,7 +10,7 @@ namespace MMI.Cli.Tests.Simulate;
 /// <summary><c>mmi simulate</c>: one MMU in-process, and the same motion as through the adapter.</summary>
 public sealed class SimulateTests
 {
-    private static readonly Dictionary<string, string> Nod = new() { ["Response"] = "1" };
+    private static readonly Dictionary<string, string> Nod = new(StringComparer.Ordinal) { ["Response"] = "1" };
 
     [Theory]
     [InlineData("1")]
@@ -21,7 +21,7 @@ public sealed class SimulateTests
         var root = temp.Combine("root");
         temp.CopyNodAndShake(Path.Combine("root", "NodAndShake"));
         const double dt = 1.0 / 30;
-        var properties = new Dictionary<string, string> { ["Response"] = response };
+        var properties = new Dictionary<string, string>(StringComparer.Ordinal) { ["Response"] = response };
 
         var local = await InProcessSimulator.RunAsync(new SimulateOptions(root, properties, 20, dt), NullLogger.Instance);
         Assert.True(local.Ended, local.Error);
@@ -55,13 +55,13 @@ public sealed class SimulateTests
         var avatar = DefaultAvatar.Create(InProcessSimulator.AvatarId);
         var session = "scene:" + avatar.AvatarID;
         Assert.True((await adapter.CreateSession(session)).Successful);
-        Assert.Contains(mmuId, (await adapter.LoadMMUs([mmuId], session)).Keys);
+        Assert.Contains(mmuId, (await adapter.LoadMMUs([mmuId], session)).Keys, StringComparer.Ordinal);
         Assert.True((await adapter.Initialize(avatar, [], mmuId, session)).Successful);
         var skeleton = new IntermediateSkeleton();
         skeleton.InitializeAnthropometry(avatar);
         var posture = skeleton.GetCurrentPostureValues(avatar.AvatarID);
         var frames = new List<MAvatarPostureValues> { posture };
-        var instruction = new MInstruction(InProcessSimulator.InstructionId, "NodAndShake", "Pose/NodAndShake") { Properties = new(properties) };
+        var instruction = new MInstruction(InProcessSimulator.InstructionId, "NodAndShake", "Pose/NodAndShake") { Properties = new(properties, StringComparer.Ordinal) };
         Assert.True((await adapter.AssignInstruction(instruction, new MSimulationState(posture, posture), mmuId, session)).Successful);
         for (var step = 0; step < steps; step++)
         {
@@ -124,8 +124,8 @@ public sealed class SimulateTests
     {
         using var temp = new TempFolder();
         var package = temp.CopyNodAndShake();
-        var inverted = await InProcessSimulator.RunAsync(new SimulateOptions(package, Nod, 20, 1.0 / 30, InitializeProperties: new Dictionary<string, string> { ["inverseLogic"] = "true" }), NullLogger.Instance);
-        var shake = await InProcessSimulator.RunAsync(new SimulateOptions(package, new Dictionary<string, string> { ["Response"] = "0" }, 20, 1.0 / 30), NullLogger.Instance);
+        var inverted = await InProcessSimulator.RunAsync(new SimulateOptions(package, Nod, 20, 1.0 / 30, InitializeProperties: new Dictionary<string, string>(StringComparer.Ordinal) { ["inverseLogic"] = "true" }), NullLogger.Instance);
+        var shake = await InProcessSimulator.RunAsync(new SimulateOptions(package, new Dictionary<string, string>(StringComparer.Ordinal) { ["Response"] = "0" }, 20, 1.0 / 30), NullLogger.Instance);
         Assert.True(inverted.Ended, inverted.Error);
         Assert.Equal(shake.Recording.Frames.Select(f => f.PostureData), inverted.Recording.Frames.Select(f => f.PostureData));
     }
@@ -150,6 +150,6 @@ public sealed class SimulateTests
     [Fact]
     public void Later_sets_of_a_key_win()
     {
-        Assert.Equal(new Dictionary<string, string> { ["a"] = "2", ["b"] = "x=y" }, MMICli.CliCommandLine.ParseProperties(["a=1", "b=x=y", "a=2"]));
+        Assert.Equal(new Dictionary<string, string>(StringComparer.Ordinal) { ["a"] = "2", ["b"] = "x=y" }, MMICli.CliCommandLine.ParseProperties(["a=1", "b=x=y", "a=2"]));
     }
 }

@@ -99,7 +99,7 @@ public sealed class SnapshotTests
         File.WriteAllText(temp.Combine("description.json"), BrokenManifest.Replace("\r\n", "\n"));
         var (exit, output) = Invoke(["validate", temp.Combine("description.json"), "--format", format]);
         Verify("validate-broken-" + format, Anonymise(output, temp));
-        Assert.Equal(output.Split('\n').Count(l => l.Contains(format == "json" ? "\"severity\": \"error\"" : ": error ")), exit);
+        Assert.Equal(output.Split('\n').Count(l => l.Contains(string.Equals(format, "json", StringComparison.Ordinal) ? "\"severity\": \"error\"" : ": error ")), exit);
         Assert.Equal(3, exit); // Name, Parameters[0].Name and the unknown Language Cobol
     }
 

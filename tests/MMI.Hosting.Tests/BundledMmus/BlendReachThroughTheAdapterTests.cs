@@ -35,12 +35,12 @@ public sealed class BlendReachThroughTheAdapterTests
         var far = new MSceneObject("far-1", "FarBox", new MTransform("far-1", new MVector3(5, 1, 5), MQuaternion.Identity));
         Assert.True((await client.PushScene(new MSceneUpdate { AddedSceneObjects = [box, far] }, Session)).Successful);
 
-        var refused = await client.AssignInstruction(new MInstruction("reach-far", "reach", "Pose/Reach") { Properties = new() { ["GoalObjectName"] = "FarBox" } },
+        var refused = await client.AssignInstruction(new MInstruction("reach-far", "reach", "Pose/Reach") { Properties = new(StringComparer.Ordinal) { ["GoalObjectName"] = "FarBox" } },
             new MSimulationState(start, start), Id, Session);
         Assert.False(refused.Successful);
         Assert.Contains("not within reach", string.Join(" ", refused.LogData));
 
-        var instruction = new MInstruction("reach-1", "reach", "Pose/Reach") { Properties = new() { ["GoalObjectName"] = "Box" } };
+        var instruction = new MInstruction("reach-1", "reach", "Pose/Reach") { Properties = new(StringComparer.Ordinal) { ["GoalObjectName"] = "Box" } };
         Assert.True((await client.AssignInstruction(instruction, new MSimulationState(start, start), Id, Session)).Successful);
         var posture = start;
         var events = new List<string>();

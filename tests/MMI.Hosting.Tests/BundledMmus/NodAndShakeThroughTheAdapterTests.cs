@@ -22,7 +22,7 @@ public sealed class NodAndShakeThroughTheAdapterTests
 
         await Sessions.OpenAsync(client, Session, Id);
         var state = Postures.State("worker");
-        var instruction = new MInstruction("nod-1", "nod", "Pose/NodAndShake") { Properties = new() { ["Response"] = "1" } };
+        var instruction = new MInstruction("nod-1", "nod", "Pose/NodAndShake") { Properties = new(StringComparer.Ordinal) { ["Response"] = "1" } };
         Assert.True((await client.CheckPrerequisites(instruction, Id, Session)).Successful);
         Assert.True((await client.AssignInstruction(instruction, state, Id, Session)).Successful);
 

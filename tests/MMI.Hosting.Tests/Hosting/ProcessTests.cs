@@ -33,7 +33,7 @@ public sealed class ProcessTests
             await client.AssignInstruction(Postures.Instruction("i-1", ("Steps", "2")), state, FixturePackages.ScriptedId, "scene:avatar");
             await client.DoStep(0.1, state, FixturePackages.ScriptedId, "scene:avatar");
             var end = await client.DoStep(0.1, state, FixturePackages.ScriptedId, "scene:avatar");
-            Assert.Contains(end.Events, e => e.Type == mmiConstants.MSimulationEvent_End);
+            Assert.Contains(end.Events, e => string.Equals(e.Type, mmiConstants.MSimulationEvent_End, StringComparison.Ordinal));
         }
         finally
         {

@@ -15,12 +15,12 @@ public sealed class RegistrationTests
         await using var second = RunningAdapter.Start(FixturePackages.CreateRoot(FixturePackages.Scripted), o => o with { RegisterAddress = register.Address });
 
         await Eventually.HoldsAsync(() => register.Adapters.Count == 2, Patience, "both adapters are registered");
-        Assert.NotEqual(first.Host.Description.ID, second.Host.Description.ID);
+        Assert.NotEqual(first.Host.Description.ID, second.Host.Description.ID, StringComparer.Ordinal);
         Assert.Equal(first.Host.Address.Port, register.Adapters[first.Host.Description.ID].Addresses[0].Port);
 
         await first.Host.StopAsync();
         Assert.Equal([second.Host.Description.ID], register.Adapters.Keys);
-        Assert.Contains(first.Host.Description.ID, register.Unregistered);
+        Assert.Contains(first.Host.Description.ID, register.Unregistered, StringComparer.Ordinal);
     }
 
     [Fact]

@@ -36,13 +36,13 @@ public sealed class PythonClientTests
 
         using var seen = JsonDocument.Parse(output);
         var root = seen.RootElement;
-        Assert.Equal([FixturePackages.ScriptedId], root.GetProperty("loadable").EnumerateArray().Select(e => e.GetString()));
+        Assert.Equal([FixturePackages.ScriptedId], root.GetProperty("loadable").EnumerateArray().Select(e => e.GetString()), StringComparer.Ordinal);
         foreach (var step in new[] { "createSession", "initialize", "pushScene", "assign", "closeSession" })
         {
             Assert.True(root.GetProperty(step).GetBoolean(), step);
         }
 
-        Assert.Equal([FixturePackages.ScriptedId], root.GetProperty("loaded").EnumerateArray().Select(e => e.GetString()));
+        Assert.Equal([FixturePackages.ScriptedId], root.GetProperty("loaded").EnumerateArray().Select(e => e.GetString()), StringComparer.Ordinal);
         Assert.Equal("PythonBox", root.GetProperty("scene")[0][0].GetString());
         Assert.Equal(0.5, root.GetProperty("scene")[0][1].GetDouble());
         Assert.Equal(3.0, root.GetProperty("lastRoot").GetDouble());
@@ -57,7 +57,7 @@ public sealed class PythonClientTests
     {
         try
         {
-            using var process = Process.Start(new ProcessStartInfo(file, arguments) { RedirectStandardOutput = true, RedirectStandardError = true })!;
+            using var process = Process.Start(new ProcessStartInfo(file, arguments) { UseShellExecute = false, RedirectStandardOutput = true, RedirectStandardError = true })!;
             process.WaitForExit(10000);
             return process.ExitCode == 0;
         }
@@ -69,7 +69,7 @@ public sealed class PythonClientTests
 
     private static string Run(string file, string arguments)
     {
-        using var process = Process.Start(new ProcessStartInfo(file, arguments) { RedirectStandardOutput = true, RedirectStandardError = true })!;
+        using var process = Process.Start(new ProcessStartInfo(file, arguments) { UseShellExecute = false, RedirectStandardOutput = true, RedirectStandardError = true })!;
         var stdout = process.StandardOutput.ReadToEndAsync();
         var stderr = process.StandardError.ReadToEndAsync();
         Assert.True(process.WaitForExit(60000), $"{file} did not finish");

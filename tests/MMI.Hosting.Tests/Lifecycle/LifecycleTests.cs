@@ -33,7 +33,7 @@ public sealed class LifecycleTests
         var answered = await Task.WhenAny(loading, Task.Delay(Patience));
 
         Assert.Same(loading, answered);
-        Assert.DoesNotContain(FixturePackages.HangingConstructorId, (await loading).Keys);
+        Assert.DoesNotContain(FixturePackages.HangingConstructorId, (await loading).Keys, StringComparer.Ordinal);
         Assert.False(File.Exists(gate.Path), "the constructor must still be hanging while the call was answered");
         await Sessions.OpenAsync(second, "other:avatar", FixturePackages.ScriptedId);
         var step = await second.DoStep(1.0 / 30, Postures.State("avatar"), FixturePackages.ScriptedId, "other:avatar");
@@ -72,7 +72,7 @@ public sealed class LifecycleTests
         var client = await adapter.ConnectAsync();
         await Sessions.OpenAsync(client, "stop:avatar", FixturePackages.ScriptedId);
 
-        var call = client.ExecuteFunction("waitForFile", new() { ["path"] = release.Path }, FixturePackages.ScriptedId, "stop:avatar");
+        var call = client.ExecuteFunction("waitForFile", new(StringComparer.Ordinal) { ["path"] = release.Path }, FixturePackages.ScriptedId, "stop:avatar");
         await Eventually.HoldsAsync(() => File.Exists(release.Path + ".started"), Patience, "the call reached the MMU");
         var stopping = adapter.Host.StopAsync();
         File.WriteAllText(release.Path, "");
@@ -91,7 +91,7 @@ public sealed class LifecycleTests
         var client = await adapter.ConnectAsync();
         await Sessions.OpenAsync(client, "stuck:avatar", FixturePackages.ScriptedId);
 
-        var call = client.ExecuteFunction("waitForFile", new() { ["path"] = release.Path }, FixturePackages.ScriptedId, "stuck:avatar");
+        var call = client.ExecuteFunction("waitForFile", new(StringComparer.Ordinal) { ["path"] = release.Path }, FixturePackages.ScriptedId, "stuck:avatar");
         await Eventually.HoldsAsync(() => File.Exists(release.Path + ".started"), Patience, "the call reached the MMU");
         var stopping = adapter.Host.StopAsync();
 
@@ -110,9 +110,9 @@ public sealed class LifecycleTests
         var box = new MSceneObject("box", "Box", new MTransform("box", new MVector3(1, 0, 0), new MQuaternion(0, 0, 0, 1)));
         Assert.True((await client.PushScene(new MSceneUpdate { AddedSceneObjects = [box] }, "scene:careless")).Successful);
 
-        var careless = await client.ExecuteFunction("mutateScene", new() { ["id"] = "box" }, FixturePackages.ScriptedId, "scene:careless");
-        var careful = await client.ExecuteFunction("readScene", new() { ["id"] = "box" }, FixturePackages.ScriptedId, "scene:careful");
-        var again = await client.ExecuteFunction("readScene", new() { ["id"] = "box" }, FixturePackages.ScriptedId, "scene:careless");
+        var careless = await client.ExecuteFunction("mutateScene", new(StringComparer.Ordinal) { ["id"] = "box" }, FixturePackages.ScriptedId, "scene:careless");
+        var careful = await client.ExecuteFunction("readScene", new(StringComparer.Ordinal) { ["id"] = "box" }, FixturePackages.ScriptedId, "scene:careful");
+        var again = await client.ExecuteFunction("readScene", new(StringComparer.Ordinal) { ["id"] = "box" }, FixturePackages.ScriptedId, "scene:careless");
         var scene = await client.GetScene("scene:careful");
 
         Assert.Equal("101", careless["x"]);
@@ -129,7 +129,7 @@ public sealed class LifecycleTests
         await using var adapter = RunningAdapter.StartWith(FixturePackages.Scripted);
         var holder = await adapter.ConnectAsync();
         await Sessions.OpenAsync(holder, "busy:avatar", FixturePackages.ScriptedId);
-        var held = holder.ExecuteFunction("waitForFile", new() { ["path"] = release.Path }, FixturePackages.ScriptedId, "busy:avatar");
+        var held = holder.ExecuteFunction("waitForFile", new(StringComparer.Ordinal) { ["path"] = release.Path }, FixturePackages.ScriptedId, "busy:avatar");
         await Eventually.HoldsAsync(() => File.Exists(release.Path + ".started"), Patience, "the MMU is busy");
 
         using (var leaving = new MMIAdapter.Client(await ThriftConnection.OpenAsync(adapter.Host.Address)))
@@ -138,7 +138,7 @@ public sealed class LifecycleTests
         }
 
         var observer = await adapter.ConnectAsync();
-        await Eventually.HoldsAsync(async () => (await observer.GetStatus()).GetValueOrDefault("Calls cancelled") == "1", Patience, "the adapter cancelled the call of the client that hung up");
+        await Eventually.HoldsAsync(async () => string.Equals((await observer.GetStatus()).GetValueOrDefault("Calls cancelled"), "1", StringComparison.Ordinal), Patience, "the adapter cancelled the call of the client that hung up");
         File.WriteAllText(release.Path, "");
         await held;
         var described = await holder.ExecuteFunction("describe", [], FixturePackages.ScriptedId, "busy:avatar");
@@ -154,7 +154,7 @@ public sealed class LifecycleTests
         await Sessions.OpenAsync(client, "log:avatar", FixturePackages.ScriptedId);
         var text = "hello from the MMU " + Guid.NewGuid().ToString("N");
 
-        await client.ExecuteFunction("log", new() { ["level"] = "L_INFO", ["text"] = text }, FixturePackages.ScriptedId, "log:avatar");
+        await client.ExecuteFunction("log", new(StringComparer.Ordinal) { ["level"] = "L_INFO", ["text"] = text }, FixturePackages.ScriptedId, "log:avatar");
 
         var line = Assert.Single(logs.Lines, l => l.Message.Contains(text, StringComparison.Ordinal));
         Assert.Equal(Microsoft.Extensions.Logging.LogLevel.Information, line.Level);

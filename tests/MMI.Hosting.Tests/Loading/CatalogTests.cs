@@ -35,7 +35,7 @@ public sealed class CatalogTests
         var id = FixturePackages.IdOf(FixturePackages.PrivateDependency);
         await client.CreateSession(Session);
         await client.LoadMMUs([id], Session);
-        var result = await client.ExecuteFunction("greet", new() { ["name"] = "adapter" }, id, Session);
+        var result = await client.ExecuteFunction("greet", new(StringComparer.Ordinal) { ["name"] = "adapter" }, id, Session);
         Assert.Equal("hello adapter from the private library", result["greeting"]);
         var shadow = adapter.Host.Catalog.FindById(id)!.LoadedFrom;
         Assert.StartsWith(shadow, result["csvHelperLocation"]);
@@ -45,25 +45,25 @@ public sealed class CatalogTests
     public void Broken_packages_are_reported_and_every_other_mmu_still_loads()
     {
         using var root = FixturePackages.CreateRoot(FixturePackages.Scripted, FixturePackages.ThrowingConstructor, FixturePackages.BundlesContract);
-        root.AddFolder("BadJson", new Dictionary<string, string> { ["description.json"] = "{ \"Name\": \"Bad\", " });
+        root.AddFolder("BadJson", new Dictionary<string, string>(StringComparer.Ordinal) { ["description.json"] = "{ \"Name\": \"Bad\", " });
         var missingDll = root.AddPackage(FixturePackages.Scripted, "MissingDll");
         File.Delete(Path.Combine(missingDll, "MmiFixture.Scripted.dll"));
         var noClass = root.AddPackage(FixturePackages.PrivateDependency, "NoMmuClass");
         File.WriteAllText(Path.Combine(noClass, "description.json"), File.ReadAllText(Path.Combine(noClass, "description.json"))
             .Replace("MmiFixture.PrivateDependency.dll", "MmiFixture.PrivateLib.dll").Replace("PrivateDependency/1.0", "NoMmuClass/1.0"));
-        root.AddFolder("PythonMmu", new Dictionary<string, string>
+        root.AddFolder("PythonMmu", new Dictionary<string, string>(StringComparer.Ordinal)
         {
             ["description.json"] = """{"Name":"Py","ID":"fixtures.mmi.net:Py/1.0","AssemblyName":"py_mmu.py","MotionType":"Test/Py","Language":"Python","Author":"t","Version":"1.0"}""",
             ["py_mmu.py"] = "print('hello')",
         });
-        root.AddFolder("NotAPackage", new Dictionary<string, string> { ["readme.txt"] = "no manifest here" });
+        root.AddFolder("NotAPackage", new Dictionary<string, string>(StringComparer.Ordinal) { ["readme.txt"] = "no manifest here" });
 
         using var catalog = new MmuCatalog([root.Path], Path.Combine(root.Path, "..", Guid.NewGuid().ToString("N")), Microsoft.Extensions.Logging.Abstractions.NullLogger.Instance);
         catalog.Rescan();
 
-        Assert.Equal([FixturePackages.ScriptedId], catalog.Loaded.Select(m => m.ID));
-        var problems = catalog.Problems.ToDictionary(p => Path.GetFileName(p.PackagePath));
-        Assert.Equal(["BadJson", "BundlesContract", "MissingDll", "NoMmuClass", "PythonMmu", "ThrowingConstructor"], problems.Keys.Order());
+        Assert.Equal([FixturePackages.ScriptedId], catalog.Loaded.Select(m => m.ID), StringComparer.Ordinal);
+        var problems = catalog.Problems.ToDictionary(p => Path.GetFileName(p.PackagePath), StringComparer.Ordinal);
+        Assert.Equal(["BadJson", "BundlesContract", "MissingDll", "NoMmuClass", "PythonMmu", "ThrowingConstructor"], problems.Keys.Order(StringComparer.Ordinal), StringComparer.Ordinal);
         Assert.Contains("fixture constructor always throws", problems["ThrowingConstructor"].Reason);
         Assert.Contains("MMICSharp.dll", problems["BundlesContract"].Reason);
         Assert.Contains("MmiFixture.Scripted.dll", problems["MissingDll"].Reason);
@@ -71,9 +71,9 @@ public sealed class CatalogTests
         Assert.Contains("description.json", problems["BadJson"].Reason);
         Assert.Equal(PackageProblemKind.Skipped, problems["PythonMmu"].Kind);
         Assert.Contains("Python", problems["PythonMmu"].Reason);
-        Assert.All(problems.Where(p => p.Key != "PythonMmu"), p => Assert.Equal(PackageProblemKind.Broken, p.Value.Kind));
+        Assert.All(problems.Where(p => !string.Equals(p.Key, "PythonMmu", StringComparison.Ordinal)), p => Assert.Equal(PackageProblemKind.Broken, p.Value.Kind));
         Assert.Equal(
-            new Dictionary<string, PackageProblemCode>
+            new Dictionary<string, PackageProblemCode>(StringComparer.Ordinal)
             {
                 ["BadJson"] = PackageProblemCode.InvalidPackage,
                 ["BundlesContract"] = PackageProblemCode.InvalidPackage,
@@ -82,7 +82,7 @@ public sealed class CatalogTests
                 ["PythonMmu"] = PackageProblemCode.LanguageNotServed,
                 ["ThrowingConstructor"] = PackageProblemCode.ConstructorFailed,
             },
-            problems.ToDictionary(p => p.Key, p => p.Value.Code));
+            problems.ToDictionary(p => p.Key, p => p.Value.Code, StringComparer.Ordinal));
     }
 
     [Fact]
@@ -102,7 +102,7 @@ public sealed class CatalogTests
         root.AddZip(FixturePackages.Scripted, "scripted-package");
         await using var adapter = RunningAdapter.Start(root);
         var client = await adapter.ConnectAsync();
-        Assert.Equal([FixturePackages.ScriptedId], (await client.GetLoadableMMUs()).Select(d => d.ID));
+        Assert.Equal([FixturePackages.ScriptedId], (await client.GetLoadableMMUs()).Select(d => d.ID), StringComparer.Ordinal);
         await Sessions.OpenAsync(client, Session, FixturePackages.ScriptedId);
     }
 
@@ -114,11 +114,11 @@ public sealed class CatalogTests
         var v1 = FixturePackages.IdOf(FixturePackages.UsesLibV1);
         adapter.Root!.AddPackage(FixturePackages.UsesLibV1);
         Assert.True(adapter.Host.Rescan());
-        Assert.Contains(v1, (await client.GetLoadableMMUs()).Select(d => d.ID));
+        Assert.Contains(v1, (await client.GetLoadableMMUs()).Select(d => d.ID), StringComparer.Ordinal);
 
         Directory.Delete(Path.Combine(adapter.Root.Path, FixturePackages.UsesLibV1), recursive: true);
         Assert.True(adapter.Host.Rescan());
-        Assert.DoesNotContain(v1, (await client.GetLoadableMMUs()).Select(d => d.ID));
+        Assert.DoesNotContain(v1, (await client.GetLoadableMMUs()).Select(d => d.ID), StringComparer.Ordinal);
         Assert.False(adapter.Host.Rescan());
     }
 
@@ -132,7 +132,7 @@ public sealed class CatalogTests
         root.AddPackage(FixturePackages.Scripted);
         await Eventually.HoldsAsync(async () => (await client.GetLoadableMMUs()).Count > 0, TimeSpan.FromSeconds(20), "the adapter offers the new package");
 
-        Assert.Equal([FixturePackages.ScriptedId], (await client.GetLoadableMMUs()).Select(d => d.ID));
+        Assert.Equal([FixturePackages.ScriptedId], (await client.GetLoadableMMUs()).Select(d => d.ID), StringComparer.Ordinal);
     }
 
     [Fact]

@@ -90,7 +90,7 @@ public sealed class BadInputTests : IAsyncLifetime
     {
         await _client.CreateSession(Session);
         await _client.LoadMMUs([Mmu], Session);
-        var init = await _client.Initialize(Postures.Avatar(), new() { ["ThrowInInitialize"] = "1" }, Mmu, Session);
+        var init = await _client.Initialize(Postures.Avatar(), new(StringComparer.Ordinal) { ["ThrowInInitialize"] = "1" }, Mmu, Session);
         Assert.False(init.Successful);
         Assert.Contains("threw InvalidOperationException in Initialize: scripted Initialize failure", init.LogData[0]);
         Assert.Contains("ScriptedMMU.Initialize", init.LogData[1]);
@@ -129,11 +129,11 @@ public sealed class BadInputTests : IAsyncLifetime
         Assert.Equal(state.Current.PostureData, late.Posture.PostureData);
         await Eventually.HoldsAsync(() => release.Reached, Patience, "the step reached the MMU");
 
-        var busy = await _client.ExecuteFunction("echo", [], Mmu, Session).ContinueWith(t => t.Exception?.InnerException);
+        var busy = await _client.ExecuteFunction("echo", [], Mmu, Session).ContinueWith(t => t.Exception?.InnerException, TaskScheduler.Default);
         Assert.True(Assert.IsType<TApplicationException>(busy).Message.Contains("still running DoStep", StringComparison.Ordinal), busy.Message);
 
         release.Release();
-        await Eventually.HoldsAsync(async () => (await _client.ExecuteFunction("echo", new() { ["x"] = "1" }, Mmu, Session)) is { Count: 1 } echo && echo["x"] == "1",
+        await Eventually.HoldsAsync(async () => (await _client.ExecuteFunction("echo", new(StringComparer.Ordinal) { ["x"] = "1" }, Mmu, Session)) is { Count: 1 } echo && string.Equals(echo["x"], "1", StringComparison.Ordinal),
             Patience, "the MMU, back from DoStep, is served again");
     }
 
@@ -180,7 +180,7 @@ public sealed class BadInputTests : IAsyncLifetime
         // Each overrunning MMU has returned once its session is served again; only then are the files removed.
         foreach (var (client, session) in clients)
         {
-            await Eventually.HoldsAsync(async () => (await client.ExecuteFunction("echo", new() { ["x"] = "1" }, Mmu, session)).ContainsKey("x"),
+            await Eventually.HoldsAsync(async () => (await client.ExecuteFunction("echo", new(StringComparer.Ordinal) { ["x"] = "1" }, Mmu, session)).ContainsKey("x"),
                 Patience, $"the MMU of {session} is back from DoStep");
         }
 

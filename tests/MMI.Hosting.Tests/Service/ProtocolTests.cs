@@ -25,8 +25,8 @@ public sealed class ProtocolTests : IAsyncLifetime
     public async Task Loadable_mmus_and_descriptions_come_from_the_manifests()
     {
         var loadable = await _client.GetLoadableMMUs();
-        Assert.Equal([FixturePackages.ScriptedId, FixturePackages.IdOf(FixturePackages.UsesLibV1)], loadable.Select(d => d.ID).Order());
-        Assert.Equal("Test/Scripted", loadable.Single(d => d.ID == Mmu).MotionType);
+        Assert.Equal([FixturePackages.ScriptedId, FixturePackages.IdOf(FixturePackages.UsesLibV1)], loadable.Select(d => d.ID).Order(StringComparer.Ordinal), StringComparer.Ordinal);
+        Assert.Equal("Test/Scripted", loadable.Single(d => string.Equals(d.ID, Mmu, StringComparison.Ordinal)).MotionType);
 
         Assert.Equal(Mmu, (await _client.GetDescription("Scripted", Session)).ID);
         Assert.Equal("Scripted", (await _client.GetDescription(Mmu, Session)).Name);
@@ -62,10 +62,10 @@ public sealed class ProtocolTests : IAsyncLifetime
         Assert.False((await _client.CreateSession("")).Successful);
 
         var loaded = await _client.LoadMMUs([Mmu, "unknown-id"], Session);
-        Assert.Equal([Mmu], loaded.Keys);
+        Assert.Equal([Mmu], loaded.Keys, StringComparer.Ordinal);
         Assert.True(Guid.TryParse(loaded[Mmu], out _));
         Assert.Equal(loaded, await _client.LoadMMUs([Mmu], Session));
-        Assert.Equal([Mmu], (await _client.GetMMus(Session)).Select(d => d.ID));
+        Assert.Equal([Mmu], (await _client.GetMMus(Session)).Select(d => d.ID), StringComparer.Ordinal);
         Assert.Empty(await _client.GetMMus("scene-1:avatar-2"));
 
         Assert.True((await _client.CloseSession(Session)).Successful);
@@ -80,11 +80,11 @@ public sealed class ProtocolTests : IAsyncLifetime
     {
         var first = await Sessions.OpenAsync(_client, "scene-1:a", Mmu);
         var second = await Sessions.OpenAsync(_client, "scene-1:b", Mmu);
-        Assert.NotEqual(first[Mmu], second[Mmu]);
+        Assert.NotEqual(first[Mmu], second[Mmu], StringComparer.Ordinal);
 
         var describeA = await _client.ExecuteFunction("describe", [], Mmu, "scene-1:a");
         var describeB = await _client.ExecuteFunction("describe", [], Mmu, "scene-1:b");
-        Assert.NotEqual(describeA["instance"], describeB["instance"]);
+        Assert.NotEqual(describeA["instance"], describeB["instance"], StringComparer.Ordinal);
         Assert.Equal(nameof(IntermediateSkeleton), describeA["skeleton"]);
         Assert.Equal("a", describeA["avatar"]);
         Assert.Equal(Mmu, describeA["id"]);
@@ -162,19 +162,19 @@ public sealed class ProtocolTests : IAsyncLifetime
     public async Task ExecuteFunction_reaches_the_mmu()
     {
         await Sessions.OpenAsync(_client, Session, Mmu);
-        var echoed = await _client.ExecuteFunction("echo", new() { ["a"] = "1", ["b"] = "two" }, Mmu, Session);
-        Assert.Equal(new Dictionary<string, string> { ["a"] = "1", ["b"] = "two" }, echoed);
+        var echoed = await _client.ExecuteFunction("echo", new(StringComparer.Ordinal) { ["a"] = "1", ["b"] = "two" }, Mmu, Session);
+        Assert.Equal(new Dictionary<string, string>(StringComparer.Ordinal) { ["a"] = "1", ["b"] = "two" }, echoed);
     }
 
     [Fact]
     public async Task The_scene_copy_follows_every_part_of_the_pushed_updates()
     {
         await _client.CreateSession(Session);
-        var box = new MSceneObject("box-1", "Box", MTransform.Identity("box-1")) { Properties = new() { ["mass"] = "2" } };
+        var box = new MSceneObject("box-1", "Box", MTransform.Identity("box-1")) { Properties = new(StringComparer.Ordinal) { ["mass"] = "2" } };
         var table = new MSceneObject("table-1", "Table", MTransform.Identity("table-1"));
         var avatar = new MAvatar("avatar-1", "Worker", Postures.Avatar(), Postures.Zero());
         Assert.True((await _client.PushScene(new MSceneUpdate { AddedSceneObjects = [box, table], AddedAvatars = [avatar] }, Session)).Successful);
-        Assert.Equal(["Box", "Table"], (await _client.GetScene(Session)).Select(o => o.Name).Order());
+        Assert.Equal(["Box", "Table"], (await _client.GetScene(Session)).Select(o => o.Name).Order(StringComparer.Ordinal), StringComparer.Ordinal);
 
         var moved = new MSceneUpdate
         {

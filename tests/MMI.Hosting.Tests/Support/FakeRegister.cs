@@ -17,7 +17,7 @@ internal sealed class FakeRegister : MMIRegisterService.IAsync, IAsyncDisposable
         _server.Start();
     }
 
-    public ConcurrentDictionary<string, MAdapterDescription> Adapters { get; } = new();
+    public ConcurrentDictionary<string, MAdapterDescription> Adapters { get; } = new(StringComparer.Ordinal);
 
     public ConcurrentQueue<string> Unregistered { get; } = new();
 

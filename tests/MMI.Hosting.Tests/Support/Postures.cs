@@ -22,5 +22,5 @@ internal static class Postures
     }
 
     public static MInstruction Instruction(string id, params (string Key, string Value)[] properties) =>
-        new(id, "scripted", "Test/Scripted") { Properties = properties.ToDictionary(p => p.Key, p => p.Value) };
+        new(id, "scripted", "Test/Scripted") { Properties = properties.ToDictionary(p => p.Key, p => p.Value, StringComparer.Ordinal) };
 }

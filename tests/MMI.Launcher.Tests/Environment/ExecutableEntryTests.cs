@@ -67,7 +67,7 @@ public sealed class ExecutableEntryTests : IDisposable
         Directory.CreateDirectory(Path.Combine(_root, "NoManifest"));
 
         var (entries, problems) = ExecutableEntry.Discover(_root, ExecutableKind.Adapter);
-        Assert.Equal(["Good"], entries.Select(e => e.Name));
+        Assert.Equal(["Good"], entries.Select(e => e.Name), StringComparer.Ordinal);
         Assert.Equal(3, problems.Count);
         Assert.Contains(problems, p => p.Contains("BadJson") && p.Contains("description.json"));
         Assert.Contains(problems, p => p.Contains("missing.dll") && p.Contains("does not exist"));

@@ -29,15 +29,15 @@ public sealed class LauncherHostTests
         using var environment = new TestEnvironment();
         await using var host = LauncherHost.Start(Options(environment, 23100), NullLoggerFactory.Instance);
         await using var register = new MMIRegisterServiceClient(host.RegisterAddress);
-        var mmus = await Eventually.ValueAsync(async () => await register.GetAvailableMMUs("") is var m && m.Keys.Any(d => d.ID == NodAndShakeId) ? m : null,
+        var mmus = await Eventually.ValueAsync(async () => await register.GetAvailableMMUs("") is var m && m.Keys.Any(d => string.Equals(d.ID, NodAndShakeId, StringComparison.Ordinal)) ? m : null,
             TimeSpan.FromSeconds(40), "the register offers NodAndShake");
         var adapter = Assert.Single(host.Children);
-        Assert.Equal($"127.0.0.1:{adapter.Port}", $"{mmus.Single(m => m.Key.ID == NodAndShakeId).Value[0].Address}:{adapter.Port}");
+        Assert.Equal($"127.0.0.1:{adapter.Port}", $"{mmus.Single(m => string.Equals(m.Key.ID, NodAndShakeId, StringComparison.Ordinal)).Value[0].Address}:{adapter.Port}");
         var firstId = Assert.Single(await register.GetRegisteredAdapters("")).ID;
 
         var pid = adapter.ProcessId!.Value;
         System.Diagnostics.Process.GetProcessById(pid).Kill();
-        await Eventually.HoldsAsync(async () => (await register.GetRegisteredAdapters("")).Any(x => x.ID != firstId), TimeSpan.FromSeconds(30), "the restarted adapter registers");
+        await Eventually.HoldsAsync(async () => (await register.GetRegisteredAdapters("")).Any(x => !string.Equals(x.ID, firstId, StringComparison.Ordinal)), TimeSpan.FromSeconds(30), "the restarted adapter registers");
         Assert.Equal(1, adapter.Restarts);
         Assert.NotEqual(pid, adapter.ProcessId);
         await Eventually.HoldsAsync(async () => (await register.GetRegisteredAdapters("")).Count == 1, TimeSpan.FromSeconds(20), "the dead registration is removed");
@@ -65,9 +65,9 @@ public sealed class LauncherHostTests
         File.WriteAllText(Path.Combine(broken, "description.json"), "{ not json");
         await using var host = LauncherHost.Start(Options(environment, 23500), NullLoggerFactory.Instance);
         Assert.Contains(host.Problems, p => p.Contains("Broken"));
-        Assert.Equal(["CSharpAdapter"], host.Children.Select(c => c.Entry.Name));
+        Assert.Equal(["CSharpAdapter"], host.Children.Select(c => c.Entry.Name), StringComparer.Ordinal);
         await using var collector = new StatusCollector(host.RegisterAddress);
-        var snapshot = await Eventually.ValueAsync(async () => await host.SnapshotAsync(collector) is var s && s.Executables.Any(e => e.State == "registered") ? s : null,
+        var snapshot = await Eventually.ValueAsync(async () => await host.SnapshotAsync(collector) is var s && s.Executables.Any(e => string.Equals(e.State, "registered", StringComparison.Ordinal)) ? s : null,
             TimeSpan.FromSeconds(40), "the adapter shows as registered");
         Assert.Contains(snapshot.Problems, p => p.Contains("Broken"));
     }

@@ -21,7 +21,7 @@ public class AvailableMmusTests
 
         var mmus = await register.Client.GetAvailableMMUs("ignored");
 
-        var byId = mmus.ToDictionary(m => m.Key.ID, m => m.Value.Select(a => a.Port).ToList());
+        var byId = mmus.ToDictionary(m => m.Key.ID, m => m.Value.Select(a => a.Port).ToList(), StringComparer.Ordinal);
         Assert.Equal(3, mmus.Count);
         Assert.Equal([one.Address.Port, two.Address.Port], byId["nod"]);
         Assert.Equal([one.Address.Port], byId["reach"]);
@@ -40,10 +40,10 @@ public class AvailableMmusTests
         var mmus = await register.Client.GetAvailableMMUs(string.Empty);
 
         Assert.Equal(2, mmus.Count);
-        var nod = Assert.Single(mmus, m => m.Key.Name == "NodAndShake");
+        var nod = Assert.Single(mmus, m => string.Equals(m.Key.Name, "NodAndShake", StringComparison.Ordinal));
         Assert.Equal("1.0", nod.Key.Version);
         Assert.Equal(2, nod.Value.Count);
-        Assert.Equal(two.Address.Port, Assert.Single(Assert.Single(mmus, m => m.Key.Name == "Renamed").Value).Port);
+        Assert.Equal(two.Address.Port, Assert.Single(Assert.Single(mmus, m => string.Equals(m.Key.Name, "Renamed", StringComparison.Ordinal)).Value).Port);
     }
 
     [Fact]
@@ -102,7 +102,7 @@ public class AvailableMmusTests
         Assert.Single(first);
         Assert.Single(cached);
         Assert.Equal(1, callsBefore); // the second call was served from the cache
-        Assert.Equal(["nod", "walk"], after.Keys.Select(k => k.ID).Order());
+        Assert.Equal(["nod", "walk"], after.Keys.Select(k => k.ID).Order(StringComparer.Ordinal), StringComparer.Ordinal);
         Assert.Equal(2, one.Handler.MmuCalls);
     }
 
@@ -162,7 +162,7 @@ public class AvailableMmusTests
     public async Task The_struct_keyed_map_decodes_in_CSharp_and_looks_up_by_value()
     {
         var withOptionals = Peers.Mmu("reach", "BlendReach");
-        withOptionals.Properties = new Dictionary<string, string> { ["hand"] = "right" };
+        withOptionals.Properties = new Dictionary<string, string>(StringComparer.Ordinal) { ["hand"] = "right" };
         withOptionals.Events = ["PositioningFinished"];
         await using var adapter = Peers.Adapter(Peers.Mmu("nod", "NodAndShake"), withOptionals);
         await using var register = TestRegister.Start();
@@ -177,6 +177,6 @@ public class AvailableMmusTests
         Assert.Equal(adapter.Address.Port, Assert.Single(addresses!).Port);
         Assert.True(mmus.ContainsKey(Peers.Mmu("nod", "NodAndShake")));
         Assert.False(mmus.ContainsKey(Peers.Mmu("nod", "NodAndShake", version: "9")));
-        Assert.Equal("right", mmus.Keys.Single(k => k.ID == "reach").Properties["hand"]);
+        Assert.Equal("right", mmus.Keys.Single(k => string.Equals(k.ID, "reach", StringComparison.Ordinal)).Properties["hand"]);
     }
 }

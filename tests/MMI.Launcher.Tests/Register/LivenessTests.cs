@@ -34,7 +34,7 @@ public class LivenessTests
         Assert.Equal("dying", change.Entry.Id);
         Assert.Equal(RegisterRemovalReason.Unreachable, change.Reason);
         Assert.Contains("2 consecutive liveness checks", change.Detail);
-        Assert.Contains(register.Log.Lines, l => l.Level == LogLevel.Warning && l.Message.StartsWith($"Removed adapter dying (Fake adapter) at 127.0.0.1:{dying.Address.Port}"));
+        Assert.Contains(register.Log.Lines, l => l.Level == LogLevel.Warning && l.Message.StartsWith($"Removed adapter dying (Fake adapter) at 127.0.0.1:{dying.Address.Port}", StringComparison.Ordinal));
         Assert.Equal("live", Assert.Single(await register.Client.GetRegisteredAdapters(string.Empty)).ID);
         Assert.Equal("walk", Assert.Single(await register.Client.GetAvailableMMUs(string.Empty)).Key.ID);
 
@@ -76,7 +76,7 @@ public class LivenessTests
 
         await Eventually.HoldsAsync(async () => (await register.Client.GetRegisteredServices(string.Empty)).Count == 1, Deadline, "the dead service is removed");
         Assert.Equal(live.Address.Port, Assert.Single(await register.Client.GetRegisteredServices(string.Empty)).Addresses[0].Port);
-        Assert.Contains(register.Log.Lines, l => l.Level == LogLevel.Warning && l.Message.StartsWith("Removed service ik"));
+        Assert.Contains(register.Log.Lines, l => l.Level == LogLevel.Warning && l.Message.StartsWith("Removed service ik", StringComparison.Ordinal));
     }
 
     [Fact]
@@ -117,12 +117,12 @@ public class LivenessTests
         await register.Client.RegisterAdapter(Peers.AdapterDescription("live", live.Address));
         await register.Client.RegisterAdapter(Peers.AdapterDescription("dead", dead.Address));
 
-        await Eventually.HoldsAsync(() => register.Server.Snapshot().Adapters.Single(a => a.Id == "dead").ConsecutiveFailures >= 3, Deadline,
+        await Eventually.HoldsAsync(() => register.Server.Snapshot().Adapters.Single(a => string.Equals(a.Id, "dead", StringComparison.Ordinal)).ConsecutiveFailures >= 3, Deadline,
             "the dead adapter's failures are counted");
 
         var snapshot = register.Server.Snapshot();
-        var liveState = snapshot.Adapters.Single(a => a.Id == "live");
-        var deadState = snapshot.Adapters.Single(a => a.Id == "dead");
+        var liveState = snapshot.Adapters.Single(a => string.Equals(a.Id, "live", StringComparison.Ordinal));
+        var deadState = snapshot.Adapters.Single(a => string.Equals(a.Id, "dead", StringComparison.Ordinal));
         Assert.NotNull(liveState.LastSeen);
         Assert.Equal(0, liveState.ConsecutiveFailures);
         Assert.Null(liveState.LastError);

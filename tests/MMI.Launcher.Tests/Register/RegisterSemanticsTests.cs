@@ -32,7 +32,7 @@ public class RegisterSemanticsTests
         await register.Client.RegisterAdapter(Peers.AdapterDescription("before-restart", First));
         await register.Client.RegisterAdapter(Peers.AdapterDescription("elsewhere", Second));
         Assert.True((await register.Client.RegisterAdapter(Peers.AdapterDescription("after-restart", First))).Successful);
-        Assert.Equal(["elsewhere", "after-restart"], (await register.Client.GetRegisteredAdapters("")).Select(a => a.ID));
+        Assert.Equal(["elsewhere", "after-restart"], (await register.Client.GetRegisteredAdapters("")).Select(a => a.ID), StringComparer.Ordinal);
     }
 
     [Fact]
@@ -49,7 +49,7 @@ public class RegisterSemanticsTests
         Assert.True(again.Successful);
         Assert.Contains("Updated", Assert.Single(again.LogData));
         var adapters = await register.Client.GetRegisteredAdapters(string.Empty);
-        Assert.Equal(["new name", "Fake adapter"], adapters.Select(a => a.Name)); // replaced, and kept its place
+        Assert.Equal(["new name", "Fake adapter"], adapters.Select(a => a.Name), StringComparer.Ordinal); // replaced, and kept its place
         lock (changes)
         {
             Assert.Equal([RegisterChangeKind.Added, RegisterChangeKind.Added, RegisterChangeKind.Updated], changes.Select(c => c.Kind));
@@ -183,11 +183,11 @@ public class RegisterSemanticsTests
         var ids = new List<string>();
         for (var i = 0; i < 50; i++)
         {
-            ids.Add(await register.Client.CreateSessionID(new Dictionary<string, string> { ["scene"] = "same" }));
+            ids.Add(await register.Client.CreateSessionID(new Dictionary<string, string>(StringComparer.Ordinal) { ["scene"] = "same" }));
         }
 
         Assert.All(ids, id => Assert.True(Guid.TryParseExact(id, "D", out _), $"'{id}' is not a GUID"));
-        Assert.Equal(ids.Count, ids.Distinct().Count());
+        Assert.Equal(ids.Count, ids.Distinct(StringComparer.Ordinal).Count());
     }
 
     [Fact]

@@ -68,13 +68,13 @@ public sealed class ChildSupervisorTests : IDisposable
         await using var stubborn = Supervise("Stubborn", "trap '' TERM\necho ready\nwhile true; do sleep 0.05; done\n");
         polite.Start();
         stubborn.Start();
-        await Eventually.HoldsAsync(() => polite.Tail.Contains("ready") && stubborn.Tail.Contains("ready"), Patience, "both children are ready");
+        await Eventually.HoldsAsync(() => polite.Tail.Contains("ready", StringComparer.Ordinal) && stubborn.Tail.Contains("ready", StringComparer.Ordinal), Patience, "both children are ready");
         var politePid = polite.ProcessId!.Value;
         var stubbornPid = stubborn.ProcessId!.Value;
 
         await polite.StopAsync();
         Assert.Equal(0, polite.LastExitCode); // its TERM trap's exit code: it stopped, it was not killed
-        await Eventually.HoldsAsync(() => polite.Tail.Contains("got TERM"), Patience, "the polite child's last words reach its tail");
+        await Eventually.HoldsAsync(() => polite.Tail.Contains("got TERM", StringComparer.Ordinal), Patience, "the polite child's last words reach its tail");
         await stubborn.StopAsync();
         Assert.Equal(ChildState.Stopped, stubborn.State);
         Assert.Equal(128 + 9, stubborn.LastExitCode); // SIGKILL after the stop timeout

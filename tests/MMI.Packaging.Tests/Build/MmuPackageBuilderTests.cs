@@ -57,7 +57,7 @@ public sealed class MmuPackageBuilderTests : IDisposable
         Assert.True(MmuPackageBuilder.Build(request, new BuildDiagnostics(output)), output.ToString());
 
         var files = Directory.EnumerateFiles(packageDir, "*", SearchOption.AllDirectories).Select(f => Path.GetRelativePath(packageDir, f).Replace('\\', '/')).Order(StringComparer.Ordinal);
-        Assert.Equal(["Data/table.csv", "NodAndShake.deps.json", "NodAndShake.dll", "NodAndShake.pdb", "NodAndShake.xml", "description.json"], files);
+        Assert.Equal(["Data/table.csv", "NodAndShake.deps.json", "NodAndShake.dll", "NodAndShake.pdb", "NodAndShake.xml", "description.json"], files, StringComparer.Ordinal);
         Assert.Equal("mmi.net:NodAndShake/1.0", MmuPackage.Open(zip).Description.ID);
         Assert.Equal(File.ReadAllText(Path.Combine(packageDir, Manifest.FileName)), File.ReadAllText(Path.Combine(Output, Manifest.FileName)));
     }

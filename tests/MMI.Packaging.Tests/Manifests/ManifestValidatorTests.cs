@@ -12,7 +12,7 @@ public class ManifestValidatorTests
         new("ReachMMU", "mueller-robotik.example:ReachMMU/1.2.0", "ReachMMU.dll", "Pose/Reach", "C#", "Jan", "1.2.0");
 
     private static ManifestDiagnostic Single(ManifestValidationResult result, string field, ManifestSeverity severity) =>
-        Assert.Single(result.Diagnostics, d => d.Field == field && d.Severity == severity);
+        Assert.Single(result.Diagnostics, d => string.Equals(d.Field, field, StringComparison.Ordinal) && d.Severity == severity);
 
     [Fact]
     public void A_manifest_in_the_recommended_form_has_no_findings()
@@ -78,7 +78,7 @@ public class ManifestValidatorTests
         Assert.False(result.IsValid);
         Assert.Equal(
             new[] { "Name", "ID", "AssemblyName", "MotionType", "Dependencies[0].ID", "Dependencies[0].MaxVersion", "Parameters[0].Name" },
-            result.Errors.Select(e => e.Field));
+            result.Errors.Select(e => e.Field), StringComparer.Ordinal);
         Assert.Contains("extension", Single(result, "AssemblyName", ManifestSeverity.Error).Message);
     }
 
@@ -125,7 +125,7 @@ public class ManifestValidatorTests
         var result = ManifestValidator.Validate(d);
 
         Assert.True(result.IsValid);
-        Assert.Equal(2, result.Warnings.Count(w => w.Field == "ID"));
+        Assert.Equal(2, result.Warnings.Count(w => string.Equals(w.Field, "ID", StringComparison.Ordinal)));
         Assert.Contains(result.Warnings, w => w.Message.Contains("GraspMMU"));
         Assert.Contains(result.Warnings, w => w.Message.Contains("0.9"));
     }
@@ -148,7 +148,7 @@ public class ManifestValidatorTests
         d.AssemblyName = "mmu.zip"; // Python and Java MMUs are not dlls; only C# expects one.
 
         Assert.Equal(canonical, MmuLanguages.Canonicalize(language));
-        Assert.DoesNotContain(ManifestValidator.Validate(d).Diagnostics, x => x.Field == "Language");
+        Assert.DoesNotContain(ManifestValidator.Validate(d).Diagnostics, x => string.Equals(x.Field, "Language", StringComparison.Ordinal));
     }
 
     [Fact]
@@ -191,7 +191,7 @@ public class ManifestValidatorTests
         Assert.True(result.IsValid);
         Assert.Equal(
             new[] { "Prerequisites[0].ID", "Dependencies[0]", "Events[1]", "Parameters[0].Type", "MmuUrl" },
-            result.Warnings.Select(w => w.Field));
+            result.Warnings.Select(w => w.Field), StringComparer.Ordinal);
     }
 
     [Fact]
@@ -289,8 +289,8 @@ public class ManifestValidatorTests
 
         var result = ManifestValidator.Validate(d);
 
-        Assert.Contains(result.Errors, e => e.Field == "Parameters[0]");
-        Assert.Contains(result.Errors, e => e.Field == "Dependencies[0]");
+        Assert.Contains(result.Errors, e => string.Equals(e.Field, "Parameters[0]", StringComparison.Ordinal));
+        Assert.Contains(result.Errors, e => string.Equals(e.Field, "Dependencies[0]", StringComparison.Ordinal));
     }
 
     [Fact]
@@ -302,8 +302,8 @@ public class ManifestValidatorTests
         var bad = new MExecutableDescription("", " id ", "Cobol", "adapter", "", "1");
         var result = ManifestValidator.Validate(bad);
 
-        Assert.Equal(new[] { "Name", "ExecutableName" }, result.Errors.Select(e => e.Field));
-        Assert.Equal(new[] { "ID", "Language", "Author" }, result.Warnings.Select(w => w.Field));
+        Assert.Equal(new[] { "Name", "ExecutableName" }, result.Errors.Select(e => e.Field), StringComparer.Ordinal);
+        Assert.Equal(new[] { "ID", "Language", "Author" }, result.Warnings.Select(w => w.Field), StringComparer.Ordinal);
         Assert.Equal("id", result.Id);
     }
 
@@ -337,7 +337,7 @@ public class ManifestValidatorTests
     {
         var result = ManifestValidator.Validate(Manifest.ParseMmuDescription(json));
 
-        Assert.Contains(result.Diagnostics, d => d.Rule == rule && d.Field == field);
+        Assert.Contains(result.Diagnostics, d => d.Rule == rule && string.Equals(d.Field, field, StringComparison.Ordinal));
     }
 
     [Fact]
@@ -345,7 +345,7 @@ public class ManifestValidatorTests
     {
         var result = ManifestValidator.Validate(Manifest.ParseMmuDescription("{ \"Name\": \"X\" }"));
 
-        Assert.Contains(result.Diagnostics, diagnostic => diagnostic.Field == "ID");
-        Assert.Contains(result.Diagnostics, diagnostic => diagnostic.Field == "MotionType");
+        Assert.Contains(result.Diagnostics, diagnostic => string.Equals(diagnostic.Field, "ID", StringComparison.Ordinal));
+        Assert.Contains(result.Diagnostics, diagnostic => string.Equals(diagnostic.Field, "MotionType", StringComparison.Ordinal));
     }
 }

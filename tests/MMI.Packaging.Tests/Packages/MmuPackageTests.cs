@@ -74,7 +74,7 @@ public sealed class MmuPackageTests : IDisposable
             package.MediaFiles.Select(m => (m.RelativePath, m.MediaKind!.Value)));
         Assert.Equal("ReachMMU/thumbnail.gif", package.Thumbnail!.Location);
         Assert.Equal(4, package.Video!.Length);
-        Assert.Contains(package.Files, f => f.RelativePath == "user/notes.txt" && f.MediaKind is null);
+        Assert.Contains(package.Files, f => string.Equals(f.RelativePath, "user/notes.txt", StringComparison.Ordinal) && f.MediaKind is null);
         Assert.Equal(8, package.Files.Count);
     }
 
@@ -194,7 +194,7 @@ public sealed class MmuPackageTests : IDisposable
         var package = MmuPackage.Open(zip);
 
         Assert.Equal("mueller-robotik.example:ReachMMU/1.2.0", package.Description.ID);
-        Assert.Contains(package.Validation.Warnings, w => w.Field == "ID");
+        Assert.Contains(package.Validation.Warnings, w => string.Equals(w.Field, "ID", StringComparison.Ordinal));
     }
 
     [Fact]

@@ -38,9 +38,9 @@ public sealed class MmuPackageWriterTests : IDisposable
         using (var archive = ZipFile.OpenRead(zip))
         {
             var names = archive.Entries.Select(e => e.FullName).ToArray();
-            Assert.Equal(names.Order(StringComparer.Ordinal), names);
-            Assert.Contains("ReachMMU/", names);
-            Assert.Contains("ReachMMU/user/empty/", names);
+            Assert.Equal(names.Order(StringComparer.Ordinal), names, StringComparer.Ordinal);
+            Assert.Contains("ReachMMU/", names, StringComparer.Ordinal);
+            Assert.Contains("ReachMMU/user/empty/", names, StringComparer.Ordinal);
             Assert.Equal(11, names.Length);
             Assert.All(archive.Entries, e => Assert.Equal(new DateTime(2000, 1, 1), e.LastWriteTime.DateTime));
             Assert.All(archive.Entries, e => Assert.Equal(
@@ -51,7 +51,7 @@ public sealed class MmuPackageWriterTests : IDisposable
         var package = MmuPackage.Open(zip);
         Assert.Equal(MmuPackageLayout.RootFolder, package.Layout);
         Assert.Equal("bin/ReachMMU.dll", package.AssemblyFile.RelativePath);
-        Assert.Contains("user/empty", package.Folders);
+        Assert.Contains("user/empty", package.Folders, StringComparer.Ordinal);
 
         // Round trip: extracting and packing again gives the same bytes.
         var extracted = package.ExtractTo(Path.Combine(scratch.Folder, "extracted"));

@@ -49,9 +49,9 @@ public class MMUDescriptionGeneratorTests
         Assert.Equal("Reaches for things.", description.LongDescription);
         Assert.Equal("Example", description.Vendor);
         Assert.Equal("Arm", description.Properties!["SubMotionType"]);
-        Assert.Equal(new[] { "TargetID", "Hand" }, description.Parameters!.Select(p => p.Name));
+        Assert.Equal(new[] { "TargetID", "Hand" }, description.Parameters!.Select(p => p.Name), StringComparer.Ordinal);
         Assert.True(description.Parameters![0].Required);
-        Assert.Equal(new[] { "end", "ready" }, description.Events);
+        Assert.Equal(new[] { "end", "ready" }, description.Events, StringComparer.Ordinal);
         var dependency = Assert.Single(description.Dependencies!);
         Assert.Equal((1, 2), (dependency.MinVersion.Major, dependency.MinVersion.Minor));
         Assert.Equal((short)2, dependency.MaxVersion.Major);

@@ -31,7 +31,7 @@ internal sealed class FakeAdapter : MMIAdapter.IAsync
     {
         Interlocked.Increment(ref StatusCalls);
         DropIfAsked();
-        return Task.FromResult(new Dictionary<string, string> { ["Running"] = "True" });
+        return Task.FromResult(new Dictionary<string, string>(StringComparer.Ordinal) { ["Running"] = "True" });
     }
 
     public Task<MBoolResponse> CreateSession(string sessionID, CancellationToken cancellationToken = default)
@@ -62,7 +62,7 @@ internal sealed class FakeAdapter : MMIAdapter.IAsync
 
         await Task.Delay(1, cancellationToken);
         Interlocked.Decrement(ref _inExecute);
-        return new Dictionary<string, string>(parameters) { ["function"] = name, ["mmu"] = mmuID, ["session"] = sessionID };
+        return new Dictionary<string, string>(parameters, StringComparer.Ordinal) { ["function"] = name, ["mmu"] = mmuID, ["session"] = sessionID };
     }
 
     public Task<MBoolResponse> CheckPrerequisites(MInstruction instruction, string mmuID, string sessionID, CancellationToken cancellationToken = default) =>
@@ -76,40 +76,40 @@ internal sealed class FakeAdapter : MMIAdapter.IAsync
         Task.FromResult(new MAdapterDescription("fake", "fake-1", "C#", new List<MIPAddress>()));
 
     public Task<MBoolResponse> Initialize(MAvatarDescription avatarDescription, Dictionary<string, string> properties, string mmuID, string sessionID,
-        CancellationToken cancellationToken = default) => throw new NotImplementedException();
+        CancellationToken cancellationToken = default) => throw new NotSupportedException("not used by these tests");
 
     public Task<MBoolResponse> AssignInstruction(MInstruction instruction, MSimulationState simulationState, string mmuID, string sessionID,
-        CancellationToken cancellationToken = default) => throw new NotImplementedException();
+        CancellationToken cancellationToken = default) => throw new NotSupportedException("not used by these tests");
 
     public Task<List<MConstraint>> GetBoundaryConstraints(MInstruction instruction, string mmuID, string sessionID, CancellationToken cancellationToken = default) =>
-        throw new NotImplementedException();
+        throw new NotSupportedException("not used by these tests");
 
     public Task<MBoolResponse> Abort(string instructionID, string mmuID, string sessionID, CancellationToken cancellationToken = default) =>
-        throw new NotImplementedException();
+        throw new NotSupportedException("not used by these tests");
 
     public Task<MBoolResponse> Dispose(string mmuID, string sessionID, CancellationToken cancellationToken = default) =>
-        throw new NotImplementedException();
+        throw new NotSupportedException("not used by these tests");
 
-    public Task<MBoolResponse> CloseSession(string sessionID, CancellationToken cancellationToken = default) => throw new NotImplementedException();
+    public Task<MBoolResponse> CloseSession(string sessionID, CancellationToken cancellationToken = default) => throw new NotSupportedException("not used by these tests");
 
     public Task<MBoolResponse> PushScene(MSceneUpdate sceneUpdates, string sessionID, CancellationToken cancellationToken = default) =>
-        throw new NotImplementedException();
+        throw new NotSupportedException("not used by these tests");
 
-    public Task<List<MMUDescription>> GetLoadableMMUs(CancellationToken cancellationToken = default) => throw new NotImplementedException();
+    public Task<List<MMUDescription>> GetLoadableMMUs(CancellationToken cancellationToken = default) => throw new NotSupportedException("not used by these tests");
 
-    public Task<List<MMUDescription>> GetMMus(string sessionID, CancellationToken cancellationToken = default) => throw new NotImplementedException();
+    public Task<List<MMUDescription>> GetMMus(string sessionID, CancellationToken cancellationToken = default) => throw new NotSupportedException("not used by these tests");
 
-    public Task<List<MSceneObject>> GetScene(string sessionID, CancellationToken cancellationToken = default) => throw new NotImplementedException();
+    public Task<List<MSceneObject>> GetScene(string sessionID, CancellationToken cancellationToken = default) => throw new NotSupportedException("not used by these tests");
 
-    public Task<MSceneUpdate> GetSceneChanges(string sessionID, CancellationToken cancellationToken = default) => throw new NotImplementedException();
+    public Task<MSceneUpdate> GetSceneChanges(string sessionID, CancellationToken cancellationToken = default) => throw new NotSupportedException("not used by these tests");
 
     public Task<Dictionary<string, string>> LoadMMUs(List<string> mmus, string sessionID, CancellationToken cancellationToken = default) =>
-        throw new NotImplementedException();
+        throw new NotSupportedException("not used by these tests");
 
-    public Task<byte[]> CreateCheckpoint(string mmuID, string sessionID, CancellationToken cancellationToken = default) => throw new NotImplementedException();
+    public Task<byte[]> CreateCheckpoint(string mmuID, string sessionID, CancellationToken cancellationToken = default) => throw new NotSupportedException("not used by these tests");
 
     public Task<MBoolResponse> RestoreCheckpoint(string mmuID, string sessionID, byte[] checkpointData, CancellationToken cancellationToken = default) =>
-        throw new NotImplementedException();
+        throw new NotSupportedException("not used by these tests");
 
     // The generated processor passes a TTransportException on instead of answering: the server closes the connection.
     private void DropIfAsked()

@@ -25,7 +25,7 @@ public class MMIRegisterServiceClientTests
         }
 
         public MBoolResponse UnregisterAdapter(MAdapterDescription adapterDescription) =>
-            new(Adapters.RemoveAll(a => a.ID == adapterDescription.ID) > 0);
+            new(Adapters.RemoveAll(a => string.Equals(a.ID, adapterDescription.ID, StringComparison.Ordinal)) > 0);
 
         public MBoolResponse RegisterService(MServiceDescription serviceDescription)
         {
@@ -34,7 +34,7 @@ public class MMIRegisterServiceClientTests
         }
 
         public MBoolResponse UnregisterService(MServiceDescription serviceDescription) =>
-            new(Services.RemoveAll(s => s.ID == serviceDescription.ID) > 0);
+            new(Services.RemoveAll(s => string.Equals(s.ID, serviceDescription.ID, StringComparison.Ordinal)) > 0);
 
         public string CreateSessionID(Dictionary<string, string> properties) => "session-" + properties["scene"];
     }
@@ -53,7 +53,7 @@ public class MMIRegisterServiceClientTests
         var adapters = await client.GetRegisteredAdapters("s");
         var services = await client.GetRegisteredServices("s");
         var mmus = await client.GetAvailableMMUs("s");
-        var session = await client.CreateSessionID(new Dictionary<string, string> { ["scene"] = "1" });
+        var session = await client.CreateSessionID(new Dictionary<string, string>(StringComparer.Ordinal) { ["scene"] = "1" });
         Assert.True((await client.UnregisterAdapter(adapter)).Successful);
         Assert.True((await client.UnregisterService(service)).Successful);
 

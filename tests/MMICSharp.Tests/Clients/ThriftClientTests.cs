@@ -35,11 +35,11 @@ public class ThriftClientTests
         Assert.False(client.IsConnected);
 
         var status = await client.GetStatus();
-        var echo = await client.ExecuteFunction("f", new Dictionary<string, string> { ["x"] = "1" }, "mmu", "scene:avatar");
+        var echo = await client.ExecuteFunction("f", new Dictionary<string, string>(StringComparer.Ordinal) { ["x"] = "1" }, "mmu", "scene:avatar");
         var description = await client.GetAdapterDescription();
 
         Assert.Equal("True", status["Running"]);
-        Assert.Equal(new Dictionary<string, string> { ["x"] = "1", ["function"] = "f", ["mmu"] = "mmu", ["session"] = "scene:avatar" }, echo);
+        Assert.Equal(new Dictionary<string, string>(StringComparer.Ordinal) { ["x"] = "1", ["function"] = "f", ["mmu"] = "mmu", ["session"] = "scene:avatar" }, echo);
         Assert.Equal("fake-1", description.ID);
         Assert.True(client.IsConnected);
         Assert.Equal(1, server.Accepted);
@@ -204,9 +204,9 @@ public class ThriftClientTests
         await using var client = new MMIAdapterClient(server.Address);
 
         var answers = await Task.WhenAll(Enumerable.Range(0, 64).Select(i => Task.Run(() =>
-            client.ExecuteFunction("f", new Dictionary<string, string> { ["i"] = i.ToString(System.Globalization.CultureInfo.InvariantCulture) }, "mmu", "s"))));
+            client.ExecuteFunction("f", new Dictionary<string, string>(StringComparer.Ordinal) { ["i"] = i.ToString(System.Globalization.CultureInfo.InvariantCulture) }, "mmu", "s"))));
 
-        Assert.Equal(Enumerable.Range(0, 64).Select(i => i.ToString(System.Globalization.CultureInfo.InvariantCulture)), answers.Select(a => a["i"]));
+        Assert.Equal(Enumerable.Range(0, 64).Select(i => i.ToString(System.Globalization.CultureInfo.InvariantCulture)), answers.Select(a => a["i"]), StringComparer.Ordinal);
         Assert.Equal(1, adapter.MaxConcurrentExecutes);
         Assert.Equal(1, server.Accepted);
     }

@@ -34,7 +34,7 @@ public class ThriftServiceClientTests
                 throw new Thrift.Transport.TTransportException("the test drops this connection");
             }
 
-            return Task.FromResult(new Dictionary<string, string> { ["Running"] = "True" });
+            return Task.FromResult(new Dictionary<string, string>(StringComparer.Ordinal) { ["Running"] = "True" });
         }
 
         public Task<MServiceDescription> GetDescription(CancellationToken cancellationToken = default) => throw new InvalidOperationException("no description");
@@ -66,7 +66,7 @@ public class ThriftServiceClientTests
             return Task.CompletedTask;
         }
 
-        public Task OnFrameEnd(MAvatarPostureValues newPosture, CancellationToken cancellationToken = default) => throw new NotImplementedException();
+        public Task OnFrameEnd(MAvatarPostureValues newPosture, CancellationToken cancellationToken = default) => throw new NotSupportedException("not used by these tests");
     }
 
     private static ThriftServiceClient<MInverseKinematicsService.IAsync, MInverseKinematicsService.Client> Connect(LoopbackThriftServer server,
@@ -81,7 +81,7 @@ public class ThriftServiceClientTests
         await using var client = Connect(server);
         var posture = new MAvatarPostureValues("a", new List<double> { 1, 2 });
 
-        var result = await client.Service.CalculateIKPosture(posture, new List<MConstraint> { new("c") }, new Dictionary<string, string>());
+        var result = await client.Service.CalculateIKPosture(posture, new List<MConstraint> { new("c") }, new Dictionary<string, string>(StringComparer.Ordinal));
         var status = await client.Service.GetStatus();
         var error = await Assert.ThrowsAsync<TApplicationException>(() => client.Service.GetDescription());
 
@@ -113,7 +113,7 @@ public class ThriftServiceClientTests
         var posture = new MAvatarPostureValues("a", new List<double> { 1 });
 
         var error = await Assert.ThrowsAsync<MmiTimeoutException>(() =>
-            client.Service.CalculateIKPosture(posture, new List<MConstraint>(), new Dictionary<string, string> { ["hang"] = "" }));
+            client.Service.CalculateIKPosture(posture, new List<MConstraint>(), new Dictionary<string, string>(StringComparer.Ordinal) { ["hang"] = "" }));
 
         // The call never answers: the options' call timeout ended it, not a broken connection.
         Assert.Equal(TimeSpan.FromMilliseconds(500), error.Timeout);
@@ -136,14 +136,14 @@ public class ThriftServiceClientTests
         Assert.Equal(3, ik.StatusCalls);
 
         ik.StatusCalls = 1;
-        await plain.Service.Consume(new Dictionary<string, string>());
+        await plain.Service.Consume(new Dictionary<string, string>(StringComparer.Ordinal));
         await Assert.ThrowsAsync<MmiConnectionException>(() => plain.Service.GetStatus());
     }
 
     [Fact]
     public void Only_an_interface_can_be_the_service()
     {
-        Assert.Throws<ArgumentException>(() =>
+        Assert.Throws<NotSupportedException>(() =>
             new ThriftServiceClient<MInverseKinematicsService.Client, MInverseKinematicsService.Client>(new MIPAddress("127.0.0.1", 9), p => new(p)));
     }
 }

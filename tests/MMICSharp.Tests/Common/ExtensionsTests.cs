@@ -5,7 +5,7 @@ namespace MMICSharp.Tests.Common;
 
 public class ExtensionsTests
 {
-    private static readonly Dictionary<string, string> Properties = new()
+    private static readonly Dictionary<string, string> Properties = new(StringComparer.Ordinal)
     {
         ["Velocity"] = "1.5",
         ["Count"] = "3",

@@ -28,11 +28,11 @@ public class MMISceneTests
         });
 
         Assert.True(response.Successful);
-        Assert.Equal(new[] { "a", "b" }, scene.GetSceneObjects().Select(o => o.ID));
+        Assert.Equal(new[] { "a", "b" }, scene.GetSceneObjects().Select(o => o.ID), StringComparer.Ordinal);
         Assert.Equal("b", scene.GetSceneObjectByName("Bee").ID);
         Assert.Equal(5, scene.GetTransformByID("b").Position!.X);
         Assert.Null(scene.GetSceneObjectByID("missing"));
-        Assert.Equal(new[] { "a" }, scene.GetSceneObjectsInRange(new MVector3(0.5, 0, 0), 1).Select(o => o.ID));
+        Assert.Equal(new[] { "a" }, scene.GetSceneObjectsInRange(new MVector3(0.5, 0, 0), 1).Select(o => o.ID), StringComparer.Ordinal);
         Assert.Equal("w1", scene.GetAvatarByName("Avatar w1").ID);
         Assert.Single(scene.GetAvatarsInRange(new MVector3(0, 0, 0), 1.5));
         Assert.Empty(scene.GetAvatarsInRange(new MVector3(0, 0, 0), 0.5));
@@ -43,7 +43,7 @@ public class MMISceneTests
     {
         var scene = new MMIScene();
         var box = Box("a");
-        box.Properties = new Dictionary<string, string> { ["colour"] = "red", ["weight"] = "2" };
+        box.Properties = new Dictionary<string, string>(StringComparer.Ordinal) { ["colour"] = "red", ["weight"] = "2" };
         scene.Apply(new MSceneUpdate { AddedSceneObjects = new List<MSceneObject> { box, Box("table") } });
 
         var collider = new MCollider("col", MColliderType.Sphere) { SphereColliderProperties = new MSphereColliderProperties(0.2) };
@@ -78,7 +78,7 @@ public class MMISceneTests
         Assert.Same(mesh, scene.GetMeshByID("a"));
         Assert.Equal(3.5, changed.PhysicsProperties!.Mass);
         Assert.Single(scene.GetHandPoses("a"));
-        Assert.Equal(new Dictionary<string, string> { ["colour"] = "blue", ["new"] = "x" }, changed.Properties);
+        Assert.Equal(new Dictionary<string, string>(StringComparer.Ordinal) { ["colour"] = "blue", ["new"] = "x" }, changed.Properties);
         Assert.Single(scene.GetAttachmentsByID("table"));
         Assert.Equal("grip", changed.Constraints!.Single().ID);
     }
@@ -101,7 +101,7 @@ public class MMISceneTests
 
         var avatar = scene.GetAvatarByID("w1");
         Assert.Same(posture, avatar.PostureValues);
-        Assert.Equal(new[] { "a" }, avatar.SceneObjects);
+        Assert.Equal(new[] { "a" }, avatar.SceneObjects, StringComparer.Ordinal);
         Assert.Equal("worker", avatar.Properties!["role"]);
         Assert.Null(scene.GetAvatarByID("w2"));
     }
@@ -185,8 +185,8 @@ public class MMISceneTests
         cup.Attachments = new List<MAttachment> { new("cup", "spoon") };
         scene.Apply(new MSceneUpdate { AddedSceneObjects = new List<MSceneObject> { hand, cup, Box("spoon") } });
 
-        Assert.Equal(new[] { "cup", "spoon" }, scene.GetAttachmentsChildrenRecursive("hand").Select(a => a.Child));
-        Assert.Equal(new[] { "cup", "hand" }, scene.GetAttachmentsParentsRecursive("spoon").Select(a => a.Parent));
+        Assert.Equal(new[] { "cup", "spoon" }, scene.GetAttachmentsChildrenRecursive("hand").Select(a => a.Child), StringComparer.Ordinal);
+        Assert.Equal(new[] { "cup", "hand" }, scene.GetAttachmentsParentsRecursive("spoon").Select(a => a.Parent), StringComparer.Ordinal);
         Assert.Equal(2, scene.GetAttachmentsByName("cup").Count);
     }
 

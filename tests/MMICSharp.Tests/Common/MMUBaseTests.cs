@@ -34,8 +34,8 @@ public class MMUBaseTests
         result.Constraints!.Add(new MConstraint("c"));
         result.SceneManipulations!.Add(new MSceneManipulation());
         Assert.Equal(state.Events!.Count + 1, result.Events.Count);
-        Assert.DoesNotContain(state.Events!, e => e.Name == "x");
-        Assert.DoesNotContain(state.Constraints!, c => c.ID == "c");
+        Assert.DoesNotContain(state.Events!, e => string.Equals(e.Name, "x", StringComparison.Ordinal));
+        Assert.DoesNotContain(state.Constraints!, c => string.Equals(c.ID, "c", StringComparison.Ordinal));
         Assert.Empty(state.SceneManipulations!);
     }
 
@@ -50,13 +50,13 @@ public class MMUBaseTests
     [Fact]
     public void Default_ExecuteFunction_returns_an_empty_map()
     {
-        Assert.Empty(new MMUBase().ExecuteFunction("Setup", new Dictionary<string, string>()));
+        Assert.Empty(new MMUBase().ExecuteFunction("Setup", new Dictionary<string, string>(StringComparer.Ordinal)));
     }
 
     [Fact]
     public void Initialize_without_description_fails_with_a_reason()
     {
-        var response = new MMUBase().Initialize(null!, new Dictionary<string, string>());
+        var response = new MMUBase().Initialize(null!, new Dictionary<string, string>(StringComparer.Ordinal));
         Assert.False(response.Successful);
         Assert.Contains(response.LogData!, line => line.Contains("avatar description", StringComparison.Ordinal));
     }
@@ -67,7 +67,7 @@ public class MMUBaseTests
         var mmu = new MMUBase();
         var description = IntermediateSkeleton.GenerateFromDescriptionFile("avatar");
 
-        Assert.True(mmu.Initialize(description, new Dictionary<string, string>()).Successful);
+        Assert.True(mmu.Initialize(description, new Dictionary<string, string>(StringComparer.Ordinal)).Successful);
 
         Assert.IsType<IntermediateSkeleton>(mmu.SkeletonAccess);
         Assert.Equal(258, mmu.SkeletonAccess.GetCurrentPostureValues("avatar").PostureData.Count);
@@ -78,7 +78,7 @@ public class MMUBaseTests
     {
         var injected = new IntermediateSkeleton();
         var mmu = new MMUBase { SkeletonAccess = injected };
-        mmu.Initialize(IntermediateSkeleton.GenerateFromDescriptionFile("avatar"), new Dictionary<string, string>());
+        mmu.Initialize(IntermediateSkeleton.GenerateFromDescriptionFile("avatar"), new Dictionary<string, string>(StringComparer.Ordinal));
         Assert.Same(injected, mmu.SkeletonAccess);
     }
 
@@ -90,7 +90,7 @@ public class MMUBaseTests
         Assert.True(mmu.AssignInstruction(instruction, State()).Successful);
         Assert.True(mmu.CheckPrerequisites(instruction).Successful);
         Assert.True(mmu.Abort().Successful);
-        Assert.True(mmu.Dispose(new Dictionary<string, string>()).Successful);
+        Assert.True(mmu.Dispose(new Dictionary<string, string>(StringComparer.Ordinal)).Successful);
         Assert.Empty(mmu.CreateCheckpoint());
         Assert.True(mmu.RestoreCheckpoint(new byte[] { 1, 2 }).Successful);
         Assert.Empty(mmu.GetBoundaryConstraints(instruction));

@@ -38,13 +38,13 @@ public class ServiceAccessTests
             return new MIKServiceResult(new MAvatarPostureValues(postureValues.AvatarID, moved), true, new List<double> { 0 });
         }
 
-        public Dictionary<string, string> GetStatus() => new() { ["Running"] = "True" };
+        public Dictionary<string, string> GetStatus() => new(StringComparer.Ordinal) { ["Running"] = "True" };
 
         public MServiceDescription GetDescription() => new(ServiceNames.InverseKinematics, "ik", "C#", new List<MIPAddress>());
 
         public MBoolResponse Setup(MAvatarDescription avatar, Dictionary<string, string> properties) => new(true);
 
-        public Dictionary<string, string> Consume(Dictionary<string, string> properties) => new() { ["echo"] = properties["ping"] };
+        public Dictionary<string, string> Consume(Dictionary<string, string> properties) => new(StringComparer.Ordinal) { ["echo"] = properties["ping"] };
 
         public MBoolResponse Dispose(Dictionary<string, string> properties) => new(true);
 
@@ -61,12 +61,12 @@ public class ServiceAccessTests
 
         using var access = new ServiceAccess(registerServer.Address, "session");
         var posture = new MAvatarPostureValues("a", new List<double> { 1, 2 });
-        var result = access.IKService.CalculateIKPosture(posture, new List<MConstraint> { new("c") }, new Dictionary<string, string>());
+        var result = access.IKService.CalculateIKPosture(posture, new List<MConstraint> { new("c") }, new Dictionary<string, string>(StringComparer.Ordinal));
 
         Assert.True(result.Success);
         Assert.Equal(new[] { 2.0, 3.0 }, result.Posture.PostureData);
         Assert.Same(access.IKService, access.IKService);
-        Assert.Equal("pong", access.Consume(ikServer.Address, new Dictionary<string, string> { ["ping"] = "pong" })["echo"]);
+        Assert.Equal("pong", access.Consume(ikServer.Address, new Dictionary<string, string>(StringComparer.Ordinal) { ["ping"] = "pong" })["echo"]);
     }
 
     [Fact]

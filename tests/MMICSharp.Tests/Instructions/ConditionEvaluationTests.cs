@@ -153,7 +153,7 @@ public class ConditionEvaluationTests
         {
             foreach (var entry in entries)
             {
-                if (entry.Id == instructionId && entry.Type == eventType)
+                if (string.Equals(entry.Id, instructionId, StringComparison.Ordinal) && string.Equals(entry.Type, eventType, StringComparison.Ordinal))
                 {
                     time = entry.Time;
                     return true;

@@ -50,7 +50,7 @@ public class InstructionActionTests
         var actions = InstructionAction.ParsePropertyValue(InstructionTrigger.OnEnd, "reach-2:EndInstruction, gaze:StartInstruction");
 
         Assert.All(actions, a => Assert.Equal(InstructionTrigger.OnEnd, a.Trigger));
-        Assert.Equal(["reach-2", "gaze"], actions.Select(a => a.InstructionId));
+        Assert.Equal(["reach-2", "gaze"], actions.Select(a => a.InstructionId), StringComparer.Ordinal);
         Assert.Equal("reach-2:EndInstruction, gaze:StartInstruction", InstructionAction.FormatPropertyValue(actions));
     }
 

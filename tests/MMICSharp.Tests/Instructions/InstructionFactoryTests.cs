@@ -11,7 +11,7 @@ public class InstructionFactoryTests
     {
         const int threads = 8;
         const int perThread = 10_000;
-        var ids = new ConcurrentDictionary<string, byte>();
+        var ids = new ConcurrentDictionary<string, byte>(StringComparer.Ordinal);
         var duplicates = 0;
         using var start = new Barrier(threads);
 
@@ -49,7 +49,7 @@ public class InstructionFactoryTests
         var first = MInstructionFactory.Create();
         var second = MInstructionFactory.Create();
 
-        Assert.NotEqual(first.ID, second.ID);
+        Assert.NotEqual(first.ID, second.ID, StringComparer.Ordinal);
         Assert.True(Guid.TryParse(first.ID, out _));
         Assert.False(first.__isset.Properties);
         Assert.Null(first.StartCondition);
@@ -124,7 +124,7 @@ public class InstructionFactoryTests
         var gaze = InstructionBuilder.Create("Gaze", "Pose/Gaze")
             .StartWith(carry)
             .EndAfter(carry)
-            .WithProperties(new Dictionary<string, string> { ["x"] = "1", ["y"] = "2" })
+            .WithProperties(new Dictionary<string, string>(StringComparer.Ordinal) { ["x"] = "1", ["y"] = "2" })
             .WithSubInstruction(MInstructionFactory.Create())
             .Build();
 
@@ -157,7 +157,7 @@ public class InstructionFactoryTests
     {
         var instruction = MInstructionFactory.Create();
         instruction.Action = "OnStart->a:StartInstruction";
-        instruction.Properties = new Dictionary<string, string>
+        instruction.Properties = new Dictionary<string, string>(StringComparer.Ordinal)
         {
             [InstructionProperties.OnEnd] = "b:EndInstruction",
             [InstructionProperties.OnStart] = "c:EndInstruction",

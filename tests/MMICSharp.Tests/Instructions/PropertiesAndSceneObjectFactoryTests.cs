@@ -48,7 +48,7 @@ public class PropertiesAndSceneObjectFactoryTests
         var first = MSceneObjectFactory.CreateSceneObject("A");
         var second = MSceneObjectFactory.CreateSceneObject("A");
 
-        Assert.NotEqual(first.ID, second.ID);
+        Assert.NotEqual(first.ID, second.ID, StringComparer.Ordinal);
         Assert.Equal(new MVector3(0, 0, 0), first.Transform!.Position);
         Assert.Equal(new MQuaternion(0, 0, 0, 1), first.Transform.Rotation);
         Assert.False(first.Transform.__isset.Parent);

@@ -46,7 +46,7 @@ public class ManifestWriteTests
 
         Assert.Equal(
             ["Name", "ID", "AssemblyName", "MotionType", "Language", "Author", "Version", "Dependencies"],
-            json.Properties().Select(p => p.Name));
+            json.Properties().Select(p => p.Name), StringComparer.Ordinal);
         var dependency = (JObject)json["Dependencies"]![0]!;
         Assert.Null(dependency["ExcludedVersions"]);
         Assert.Null(dependency["MinVersion"]!["Minor"]);
@@ -153,7 +153,7 @@ public class ManifestWriteTests
     {
         Assert.Equal("1.0", Serialization.ToJsonString(1.0));
         Assert.Equal(0.3, Serialization.FromJsonString<double>("0.3"));
-        Assert.Equal(new Dictionary<string, string> { ["a"] = "1" }, Serialization.FromJsonString<Dictionary<string, string>>("{\"a\":\"1\"}"));
+        Assert.Equal(new Dictionary<string, string>(StringComparer.Ordinal) { ["a"] = "1" }, Serialization.FromJsonString<Dictionary<string, string>>("{\"a\":\"1\"}"));
 
         var e = Assert.Throws<ManifestException>(() => Serialization.FromJsonString<MVersion>("{\"Major\":\"1\"}"));
         Assert.Equal("Major", e.FieldPath);

@@ -49,7 +49,7 @@ public class WireVectorTests
     {
         var (type, mosimJson, expected) = Load(file);
         var parse = typeof(Manifest).GetMethod(nameof(Manifest.Parse))!.MakeGenericMethod(type);
-        var write = typeof(Manifest).GetMethods().Single(m => m.Name == nameof(Manifest.Write) && m.GetParameters().Length == 1).MakeGenericMethod(type);
+        var write = typeof(Manifest).GetMethods().Single(m => string.Equals(m.Name, nameof(Manifest.Write), StringComparison.Ordinal) && m.GetParameters().Length == 1).MakeGenericMethod(type);
         var fromJson = typeof(Serialization).GetMethod(nameof(Serialization.FromJsonString))!.MakeGenericMethod(type);
         var toJson = typeof(Serialization).GetMethod(nameof(Serialization.ToJsonString))!.MakeGenericMethod(type);
 

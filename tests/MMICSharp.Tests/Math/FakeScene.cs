@@ -6,18 +6,18 @@ namespace MMICSharp.Tests.Math;
 /// <summary>An <see cref="MSceneAccess.Iface"/> that only knows transforms by ID; every other call fails the test.</summary>
 public class FakeScene : DispatchProxy
 {
-    private Dictionary<string, MTransform> _transforms = new();
+    private Dictionary<string, MTransform> _transforms = new(StringComparer.Ordinal);
 
     public static MSceneAccess.Iface With(params MTransform[] transforms)
     {
         var proxy = Create<MSceneAccess.Iface, FakeScene>();
-        ((FakeScene)(object)proxy)._transforms = transforms.ToDictionary(t => t.ID);
+        ((FakeScene)(object)proxy)._transforms = transforms.ToDictionary(t => t.ID, StringComparer.Ordinal);
         return proxy;
     }
 
     protected override object? Invoke(MethodInfo? targetMethod, object?[]? args)
     {
-        if (targetMethod?.Name == nameof(MSceneAccess.Iface.GetTransformByID))
+        if (string.Equals(targetMethod?.Name, nameof(MSceneAccess.Iface.GetTransformByID), StringComparison.Ordinal))
         {
             return _transforms.TryGetValue((string)args![0]!, out var t) ? t : null;
         }

@@ -141,7 +141,7 @@ public class MTransformAndConstraintExtensionsTests
         Assert.Equal(Y90.W, t.Rotation!.W);
         Assert.Equal("q", tCopy.Parent);
 
-        var names = new Dictionary<string, MJointType> { ["hip_l"] = MJointType.LeftHip, ["knee_l"] = MJointType.LeftKnee };
+        var names = new Dictionary<string, MJointType>(StringComparer.Ordinal) { ["hip_l"] = MJointType.LeftHip, ["knee_l"] = MJointType.LeftKnee };
         Assert.Equal("hip_l", names.Invert()[MJointType.LeftHip]);
 
         var avatar = new MAvatar("id", "name", new MAvatarDescription("id", null), values) { SceneObjects = ["x"] };

@@ -16,7 +16,7 @@ public class PublicApiTests
     [InlineData("MMIStandard")]
     public void The_public_api_matches_the_approved_snapshot(string assemblyName)
     {
-        var assembly = assemblyName == "MMICSharp" ? typeof(MMUBase).Assembly : typeof(global::MMIStandard.MBoolResponse).Assembly;
+        var assembly = string.Equals(assemblyName, "MMICSharp", StringComparison.Ordinal) ? typeof(MMUBase).Assembly : typeof(global::MMIStandard.MBoolResponse).Assembly;
         var actual = assembly.GeneratePublicApi(new ApiGeneratorOptions { IncludeAssemblyAttributes = false }).ReplaceLineEndings("\n");
 
         var folder = Path.Combine(RepositoryPaths.Root, "tests", "MMICSharp.Tests", "PublicApi");
@@ -24,7 +24,7 @@ public class PublicApiTests
         var receivedPath = Path.Combine(folder, assemblyName + ".received.txt");
         var approved = File.Exists(approvedPath) ? File.ReadAllText(approvedPath).ReplaceLineEndings("\n") : string.Empty;
 
-        if (approved != actual)
+        if (!string.Equals(approved, actual, StringComparison.Ordinal))
         {
             File.WriteAllText(receivedPath, actual);
             Assert.Fail($"The public API of {assemblyName} changed. Review {receivedPath}; if the change is intended, replace {approvedPath} with it.");

@@ -107,7 +107,7 @@ public class DefaultLayoutTests
     [Fact]
     public void Default_offset_rotations_use_mosim_constants()
     {
-        var joints = ISDescription.GetDefaultJointList().ToDictionary(j => j.ID);
+        var joints = ISDescription.GetDefaultJointList().ToDictionary(j => j.ID, StringComparer.Ordinal);
         MathAssert.Near(new MQuaternion(0, 0.707106769, 0, 0.707106769), joints["PelvisCenter"].Rotation!, 0);
         MathAssert.Near(new MQuaternion(0, -1, 0, 0), joints["HeadJoint"].Rotation!, 0);
         MathAssert.Near(new MQuaternion(-0.4999999828, -0.4999999828, 0.4999999828, 0.4999999828), joints["LeftShoulder"].Rotation!, 1e-10);

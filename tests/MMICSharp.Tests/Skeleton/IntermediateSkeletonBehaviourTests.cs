@@ -220,7 +220,7 @@ public class IntermediateSkeletonBehaviourTests
     public void Service_base_methods_answer_like_mosim()
     {
         var skeleton = new IntermediateSkeleton();
-        Assert.Equal(new Dictionary<string, string> { ["Running"] = "True" }, skeleton.GetStatus());
+        Assert.Equal(new Dictionary<string, string>(StringComparer.Ordinal) { ["Running"] = "True" }, skeleton.GetStatus());
         Assert.Equal("remoteSkeletonAccess", skeleton.GetDescription().Name);
         Assert.True(skeleton.Setup(new MAvatarDescription(), []).Successful);
         Assert.Empty(skeleton.Consume([]));

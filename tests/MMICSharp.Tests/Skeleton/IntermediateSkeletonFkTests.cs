@@ -98,7 +98,7 @@ public class IntermediateSkeletonFkTests
         var fkCase = SkeletonFkVectors.Case(index);
         var (skeleton, _) = Posed(fkCase, mosimRounding: false);
         var local = skeleton.GetCurrentLocalPosture(SkeletonFkVectors.AvatarId).Joints!;
-        var global = new Dictionary<string, (MVector3 P, MQuaternion R)>();
+        var global = new Dictionary<string, (MVector3 P, MQuaternion R)>(StringComparer.Ordinal);
         foreach (var joint in local)
         {
             var (parentPosition, parentRotation) = joint.Parent == null ? (new MVector3(0, 0, 0), MQuaternionExtensions.Identity()) : global[joint.Parent];

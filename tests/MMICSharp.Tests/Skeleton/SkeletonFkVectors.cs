@@ -40,7 +40,7 @@ internal static class SkeletonFkVectors
     public static FkCase Case(int index)
     {
         var c = Document.Value.RootElement.GetProperty("cases")[index];
-        var expected = new Dictionary<string, (MVector3 Position, MQuaternion Rotation)>();
+        var expected = new Dictionary<string, (MVector3 Position, MQuaternion Rotation)>(StringComparer.Ordinal);
         foreach (var joint in c.GetProperty("joints").EnumerateObject())
         {
             var p = Doubles(joint.Value.GetProperty("position"));

@@ -50,7 +50,7 @@ public class ConstraintManagerTests
 
         manager.SetEndeffectorConstraint(MJointType.RightWrist, new MVector3(1, 1, 1), new MQuaternion(0, 0, 0, 1), "new");
 
-        Assert.Equal(["left", "g", "new"], list.Select(c => c.ID));
+        Assert.Equal(["left", "g", "new"], list.Select(c => c.ID), StringComparer.Ordinal);
     }
 
     [Fact]
@@ -64,7 +64,7 @@ public class ConstraintManagerTests
 
         var constraint = Assert.Single(manager.GetJointConstraints());
         Assert.Same(replacement, constraint.JointConstraint);
-        Assert.NotEqual("head-1", constraint.ID);
+        Assert.NotEqual("head-1", constraint.ID, StringComparer.Ordinal);
     }
 
     [Fact]
@@ -80,8 +80,8 @@ public class ConstraintManagerTests
         manager.SetEndeffectorConstraint(MJointType.LeftWrist, new MVector3(0, 0, 0), new MQuaternion(0, 0, 0, 1), "b");
         first.Add(Joint("later", MJointType.RightWrist));
 
-        Assert.Equal(["a", "later"], first.Select(c => c.ID));
-        Assert.Equal(["g", "b"], second.Select(c => c.ID));
+        Assert.Equal(["a", "later"], first.Select(c => c.ID), StringComparer.Ordinal);
+        Assert.Equal(["g", "b"], second.Select(c => c.ID), StringComparer.Ordinal);
         Assert.False(manager.HasConstraint("later"));
     }
 
@@ -123,9 +123,9 @@ public class ConstraintManagerTests
 
         manager.Combine(incoming);
 
-        Assert.Equal(["g1", "new-right", "g2", "left"], managed.Select(c => c.ID));
+        Assert.Equal(["g1", "new-right", "g2", "left"], managed.Select(c => c.ID), StringComparer.Ordinal);
         // The fix of MOSIM's bug: the argument list is left unchanged.
-        Assert.Equal(["new-right", "g2", "left"], incoming.Select(c => c.ID));
+        Assert.Equal(["new-right", "g2", "left"], incoming.Select(c => c.ID), StringComparer.Ordinal);
         Assert.Same(incoming[0].JointConstraint, manager.GetEndeffectorConstraint(MJointType.RightWrist));
     }
 
@@ -173,10 +173,10 @@ public class ConstraintManagerTests
         Assert.False(manager.HasEndeffectorConstraint(MJointType.HeadJoint));
         Assert.True(manager.HasConstraint("g"));
         Assert.False(manager.HasConstraint("missing"));
-        Assert.Equal(["l1", "l2", "r"], manager.GetJointConstraints().Select(c => c.ID));
+        Assert.Equal(["l1", "l2", "r"], manager.GetJointConstraints().Select(c => c.ID), StringComparer.Ordinal);
 
         manager.RemoveEndeffectorConstraints(MJointType.LeftWrist);
-        Assert.Equal(["r", "g"], managed.Select(c => c.ID));
+        Assert.Equal(["r", "g"], managed.Select(c => c.ID), StringComparer.Ordinal);
 
         manager.Clear();
         Assert.Empty(managed);

@@ -109,7 +109,7 @@ public class InstructionValidationTests
     [Fact]
     public void Optional_constraint_parameter_may_be_absent()
     {
-        Assert.DoesNotContain("Trajectory", ValidReach().Properties!.Keys);
+        Assert.DoesNotContain("Trajectory", ValidReach().Properties!.Keys, StringComparer.Ordinal);
         Assert.True(Validation.Validate(ValidReach(), [Reach()]).Successful);
     }
 
@@ -123,8 +123,8 @@ public class InstructionValidationTests
         var result = Validation.Validate(instruction, [Reach()]);
 
         Assert.False(result.Successful);
-        Assert.Contains(result.LogData!, m => m.StartsWith("StartCondition: expected an instruction id or '(' at position 11"));
-        Assert.Contains(result.LogData!, m => m.StartsWith("Action: expected ':' after instruction id at position 10"));
+        Assert.Contains(result.LogData!, m => m.StartsWith("StartCondition: expected an instruction id or '(' at position 11", StringComparison.Ordinal));
+        Assert.Contains(result.LogData!, m => m.StartsWith("Action: expected ':' after instruction id at position 10", StringComparison.Ordinal));
     }
 
     [Fact]
@@ -144,7 +144,7 @@ public class InstructionValidationTests
     {
         var validation = new InstructionValidation();
         validation.ValidationFunctions.Clear();
-        validation.ValidationFunctions.Add((instruction, _) => new MBoolResponse(instruction.Name == "ok") { LogData = ["name"] });
+        validation.ValidationFunctions.Add((instruction, _) => new MBoolResponse(string.Equals(instruction.Name, "ok", StringComparison.Ordinal)) { LogData = ["name"] });
 
         Assert.True(validation.Validate(new MInstruction("1", "ok", "x"), []).Successful);
         var result = validation.Validate(new MInstruction("1", "bad", "x"), []);

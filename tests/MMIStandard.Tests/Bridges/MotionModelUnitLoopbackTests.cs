@@ -144,7 +144,7 @@ public sealed class MotionModelUnitLoopbackTests
         public MBoolResponse CheckPrerequisites(MInstruction instruction)
         {
             Interlocked.Increment(ref _calls);
-            return new MBoolResponse(instruction.MotionType == "Pose/Idle");
+            return new MBoolResponse(string.Equals(instruction.MotionType, "Pose/Idle", StringComparison.Ordinal));
         }
 
         public MBoolResponse Initialize(MAvatarDescription avatarDescription, Dictionary<string, string> properties) => throw new NotSupportedException();

@@ -34,7 +34,7 @@ public class ConvenienceTests
     {
         var failure = new MBoolResponse(false, "target not found", "second");
         Assert.False(failure.Successful);
-        Assert.Equal(new[] { "target not found", "second" }, failure.LogData);
+        Assert.Equal(new[] { "target not found", "second" }, failure.LogData, StringComparer.Ordinal);
         Assert.True(failure.__isset.LogData);
 
         var plain = new MBoolResponse(true);

@@ -17,7 +17,7 @@ internal static class IdlComparer
         CompareSets(where, "service", spec.Services, idl.Services, s => s.Name, differences, (a, b) =>
         {
             var service = $"{where}: service {a.Name}";
-            if (a.Extends != b.Extends)
+            if (!string.Equals(a.Extends, b.Extends, StringComparison.Ordinal))
             {
                 differences.Add($"{service}: extends '{a.Extends ?? "(nothing)"}' in the spec, '{b.Extends ?? "(nothing)"}' in the IDL");
             }
@@ -27,14 +27,14 @@ internal static class IdlComparer
             {
                 var specMethod = i < a.Methods.Count ? a.Methods[i] : null;
                 var idlMethod = i < b.Methods.Count ? b.Methods[i] : null;
-                if (specMethod == null || idlMethod == null || specMethod.Name != idlMethod.Name)
+                if (specMethod == null || idlMethod == null || !string.Equals(specMethod.Name, idlMethod.Name, StringComparison.Ordinal))
                 {
                     differences.Add($"{service}: method #{i + 1} is '{specMethod?.Name ?? "(none)"}' in the spec, '{idlMethod?.Name ?? "(none)"}' in the IDL");
                     continue;
                 }
 
                 var method = $"{service}.{specMethod.Name}";
-                if (specMethod.ReturnType != idlMethod.ReturnType)
+                if (!string.Equals(specMethod.ReturnType, idlMethod.ReturnType, StringComparison.Ordinal))
                 {
                     differences.Add($"{method}: returns '{specMethod.ReturnType}' in the spec, '{idlMethod.ReturnType}' in the IDL");
                 }
@@ -45,7 +45,7 @@ internal static class IdlComparer
 
         CompareSets(where, "constant", spec.Constants, idl.Constants, c => c.Name, differences, (a, b) =>
         {
-            if (a.Type != b.Type || a.Value != b.Value)
+            if (!string.Equals(a.Type, b.Type, StringComparison.Ordinal) || !string.Equals(a.Value, b.Value, StringComparison.Ordinal))
             {
                 differences.Add($"{where}: constant {a.Name} is {a.Type} '{a.Value}' in the spec, {b.Type} '{b.Value}' in the IDL");
             }
@@ -56,17 +56,17 @@ internal static class IdlComparer
 
     private static void CompareSets<T>(string where, string kind, IReadOnlyList<T> spec, IReadOnlyList<T> idl, Func<T, string> name, List<string> differences, Action<T, T> compareItem)
     {
-        foreach (var duplicate in spec.GroupBy(name).Where(g => g.Count() > 1))
+        foreach (var duplicate in spec.GroupBy(name, StringComparer.Ordinal).Where(g => g.Count() > 1))
         {
             differences.Add($"{where}: {kind} {duplicate.Key} appears {duplicate.Count()} times in the spec");
         }
 
-        foreach (var duplicate in idl.GroupBy(name).Where(g => g.Count() > 1))
+        foreach (var duplicate in idl.GroupBy(name, StringComparer.Ordinal).Where(g => g.Count() > 1))
         {
             differences.Add($"{where}: {kind} {duplicate.Key} appears {duplicate.Count()} times in the IDL");
         }
 
-        var idlByName = idl.GroupBy(name).ToDictionary(g => g.Key, g => g.First(), StringComparer.Ordinal);
+        var idlByName = idl.GroupBy(name, StringComparer.Ordinal).ToDictionary(g => g.Key, g => g.First(), StringComparer.Ordinal);
         var specNames = spec.Select(name).ToHashSet(StringComparer.Ordinal);
         foreach (var item in spec)
         {
@@ -101,7 +101,7 @@ internal static class IdlComparer
         {
             var a = show(spec[i]);
             var b = show(idl[i]);
-            if (a != b)
+            if (!string.Equals(a, b, StringComparison.Ordinal))
             {
                 differences.Add($"{owner}: {kind} #{i + 1} is '{a}' in the spec but '{b}' in the IDL");
             }

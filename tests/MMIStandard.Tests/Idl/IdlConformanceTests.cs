@@ -27,9 +27,9 @@ public sealed class IdlConformanceTests
     [MemberData(nameof(ThriftFiles))]
     public void Each_idl_file_matches_the_spec(string file)
     {
-        var spec = Spec.Value.SingleOrDefault(f => f.Name == file);
+        var spec = Spec.Value.SingleOrDefault(f => string.Equals(f.Name, file, StringComparison.Ordinal));
         Assert.True(spec != null, $"{file}.thrift has no entry in testdata/mosim-idl/mosim-idl.json.");
-        var differences = IdlComparer.Compare(spec!, Thrift.Value.Single(f => f.Name == file));
+        var differences = IdlComparer.Compare(spec!, Thrift.Value.Single(f => string.Equals(f.Name, file, StringComparison.Ordinal)));
         Assert.True(differences.Count == 0, string.Join("\n", differences));
     }
 
@@ -40,7 +40,7 @@ public sealed class IdlConformanceTests
     {
         // MOSIM's IDL has 64 structs, 11 enums, 19 services with 136 methods and 11 constants; the totals catch a table
         // lost from the data file or skipped by a parser.
-        var files = source == "spec" ? Spec.Value : Thrift.Value;
+        var files = string.Equals(source, "spec", StringComparison.Ordinal) ? Spec.Value : Thrift.Value;
         Assert.Equal(64, files.Sum(f => f.Structs.Count));
         Assert.Equal(11, files.Sum(f => f.Enums.Count));
         Assert.Equal(19, files.Sum(f => f.Services.Count));
@@ -63,7 +63,7 @@ public sealed class IdlConformanceTests
         var mathPath = Path.Combine(RepositoryPaths.Root, "thrift", "math.thrift");
         var text = File.ReadAllText(mathPath).Replace("4: optional string Parent;", "4: required string Parent;", StringComparison.Ordinal);
         Assert.Contains("required string Parent", text, StringComparison.Ordinal);
-        var differences = IdlComparer.Compare(Spec.Value.Single(f => f.Name == "math"), ThriftIdlParser.Parse("math", text));
+        var differences = IdlComparer.Compare(Spec.Value.Single(f => string.Equals(f.Name, "math", StringComparison.Ordinal)), ThriftIdlParser.Parse("math", text));
         var difference = Assert.Single(differences);
         Assert.Contains("math.thrift", difference, StringComparison.Ordinal);
         Assert.Contains("struct MTransform", difference, StringComparison.Ordinal);
@@ -71,7 +71,7 @@ public sealed class IdlConformanceTests
 
         var ajan = File.ReadAllText(Path.Combine(RepositoryPaths.Root, "thrift", "AJAN.thrift"))
             .Replace("2: i32 answer", "2: i64 answer", StringComparison.Ordinal);
-        difference = Assert.Single(IdlComparer.Compare(Spec.Value.Single(f => f.Name == "AJAN"), ThriftIdlParser.Parse("AJAN", ajan)));
+        difference = Assert.Single(IdlComparer.Compare(Spec.Value.Single(f => string.Equals(f.Name, "AJAN", StringComparison.Ordinal)), ThriftIdlParser.Parse("AJAN", ajan)));
         Assert.Contains("AJAN.thrift: service MAJANService.ReceiveAsync: argument #2", difference, StringComparison.Ordinal);
     }
 

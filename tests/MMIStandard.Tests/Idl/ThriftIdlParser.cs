@@ -73,10 +73,10 @@ internal sealed partial class ThriftIdlParser
         Expect("{");
         var members = new List<IdlEnumMember>();
         var next = 0;
-        while (Peek() != "}")
+        while (!string.Equals(Peek(), "}", StringComparison.Ordinal))
         {
             var member = Next();
-            if (Peek() == "=")
+            if (string.Equals(Peek(), "=", StringComparison.Ordinal))
             {
                 Next();
                 next = int.Parse(Next(), NumberStyles.Integer, CultureInfo.InvariantCulture);
@@ -94,7 +94,7 @@ internal sealed partial class ThriftIdlParser
     {
         var name = Next();
         string? extends = null;
-        if (Peek() == "extends")
+        if (string.Equals(Peek(), "extends", StringComparison.Ordinal))
         {
             Next();
             extends = Next();
@@ -102,9 +102,9 @@ internal sealed partial class ThriftIdlParser
 
         Expect("{");
         var methods = new List<IdlMethod>();
-        while (Peek() != "}")
+        while (!string.Equals(Peek(), "}", StringComparison.Ordinal))
         {
-            if (Peek() == "oneway")
+            if (string.Equals(Peek(), "oneway", StringComparison.Ordinal))
             {
                 throw Error("oneway methods are not expected in the MMI IDL");
             }
@@ -112,7 +112,7 @@ internal sealed partial class ThriftIdlParser
             var returnType = ParseType();
             var methodName = Next();
             var arguments = ParseFieldList("(", ")");
-            if (Peek() == "throws")
+            if (string.Equals(Peek(), "throws", StringComparison.Ordinal))
             {
                 throw Error($"{methodName} declares throws, which the MMI IDL never does");
             }
@@ -129,7 +129,7 @@ internal sealed partial class ThriftIdlParser
     {
         Expect(open);
         var fields = new List<IdlField>();
-        while (Peek() != close)
+        while (!string.Equals(Peek(), close, StringComparison.Ordinal))
         {
             var id = int.Parse(Next(), NumberStyles.Integer, CultureInfo.InvariantCulture);
             Expect(":");
@@ -141,7 +141,7 @@ internal sealed partial class ThriftIdlParser
 
             var type = ParseType();
             var name = Next();
-            if (Peek() == "=")
+            if (string.Equals(Peek(), "=", StringComparison.Ordinal))
             {
                 throw Error($"field {name} has a default value, which the MMI IDL never does");
             }
@@ -166,7 +166,7 @@ internal sealed partial class ThriftIdlParser
             return $"{name}<{element}>";
         }
 
-        if (name == "map")
+        if (string.Equals(name, "map", StringComparison.Ordinal))
         {
             Expect("<");
             var key = ParseType();
@@ -194,7 +194,7 @@ internal sealed partial class ThriftIdlParser
     private void Expect(string token)
     {
         var actual = Next();
-        if (actual != token)
+        if (!string.Equals(actual, token, StringComparison.Ordinal))
         {
             throw Error($"expected '{token}', found '{actual}'");
         }

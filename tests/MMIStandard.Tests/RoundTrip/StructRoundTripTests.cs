@@ -80,7 +80,7 @@ public sealed class StructRoundTripTests
     public async Task An_empty_optional_collection_differs_on_the_wire_from_an_unset_one(string typeName, string fieldName)
     {
         var type = TypeOf(typeName);
-        var field = ThriftFields.Of(type).Single(f => f.Name == fieldName);
+        var field = ThriftFields.Of(type).Single(f => string.Equals(f.Name, fieldName, StringComparison.Ordinal));
         var unset = new SampleFactory().Create(type, withOptionalFields: false);
         var empty = new SampleFactory().Create(type, withOptionalFields: false);
         field.SetValue(empty, Activator.CreateInstance(field.Type));
@@ -99,5 +99,5 @@ public sealed class StructRoundTripTests
         }
     }
 
-    private static Type TypeOf(string name) => ThriftFields.StandardStructs().Single(t => t.Name == name);
+    private static Type TypeOf(string name) => ThriftFields.StandardStructs().Single(t => string.Equals(t.Name, name, StringComparison.Ordinal));
 }

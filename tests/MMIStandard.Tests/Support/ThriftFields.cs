@@ -66,7 +66,7 @@ internal static class ThriftFields
 
     /// <summary>The generated struct types of the standard (service argument/result structs excluded).</summary>
     public static IReadOnlyList<Type> StandardStructs() => StandardAssembly.GetTypes()
-        .Where(t => IsStruct(t) && t.DeclaringType?.Name != "InternalStructs")
+        .Where(t => IsStruct(t) && !string.Equals(t.DeclaringType?.Name, "InternalStructs", StringComparison.Ordinal))
         .OrderBy(t => t.Name, StringComparer.Ordinal)
         .ToList();
 
@@ -94,8 +94,8 @@ internal static class ThriftFields
     public static ThriftField? ByIdlName(Type structType, string idlName)
     {
         var fields = Of(structType);
-        return fields.FirstOrDefault(f => f.Name == idlName)
-            ?? fields.FirstOrDefault(f => f.Name == Capitalise(idlName));
+        return fields.FirstOrDefault(f => string.Equals(f.Name, idlName, StringComparison.Ordinal))
+            ?? fields.FirstOrDefault(f => string.Equals(f.Name, Capitalise(idlName), StringComparison.Ordinal));
     }
 
     public static string Capitalise(string name) => name.Length == 0 ? name : char.ToUpperInvariant(name[0]) + name[1..];

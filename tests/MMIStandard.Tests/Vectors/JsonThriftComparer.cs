@@ -55,12 +55,12 @@ internal sealed class JsonThriftComparer
                 // The name documents the vector; a mismatch means the C# enum and the IDL disagree.
                 var name = expected.GetProperty("name").GetString();
                 var csName = Enum.GetName(type, actual);
-                if (name != csName)
+                if (!string.Equals(name, csName, StringComparison.Ordinal))
                 {
                     Fail(path, $"enum {type.Name} value {want} is named '{name}' in the vector but '{csName}' in C#");
                 }
 
-                if (expected.TryGetProperty("enum", out var enumType) && enumType.GetString() != type.Name)
+                if (expected.TryGetProperty("enum", out var enumType) && !string.Equals(enumType.GetString(), type.Name, StringComparison.Ordinal))
                 {
                     Fail(path, $"vector says enum {enumType.GetString()}, C# type is {type.Name}");
                 }

@@ -34,7 +34,7 @@ public sealed class JsonThriftComparerTests
         var json = vector.Root.GetProperty("value");
         var value = (MInstruction)JsonThrift.Build(json, typeof(MInstruction))!;
         Assert.True(value.Properties!.Count > 1, "The MInstruction vector is documented with several sorted Properties keys.");
-        value.Properties = value.Properties.Reverse().ToDictionary(e => e.Key, e => e.Value);
+        value.Properties = value.Properties.Reverse().ToDictionary(e => e.Key, e => e.Value, StringComparer.Ordinal);
         Assert.NotEmpty(JsonThriftComparer.Compare(json, value, typeof(MInstruction)));
     }
 }

@@ -114,7 +114,7 @@ public sealed class MessageVectorTests
         Assert.Equal(await MessageHeaderOfAsync(expectedBytes, protocol), await MessageHeaderOfAsync(reply, protocol));
     }
 
-    private static bool RedactMessageText(string fieldPath) => fieldPath == "1";
+    private static bool RedactMessageText(string fieldPath) => string.Equals(fieldPath, "1", StringComparison.Ordinal);
 
     private static async Task<string> MessageHeaderOfAsync(byte[] bytes, WireProtocol protocol)
     {

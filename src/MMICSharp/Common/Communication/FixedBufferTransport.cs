@@ -36,7 +36,7 @@ public sealed class FixedBufferTransport : TLayeredTransport
     public override bool IsOpen => !_disposed && InnerTransport.IsOpen;
 
     /// <inheritdoc/>
-    public override Task OpenAsync(CancellationToken cancellationToken) => InnerTransport.OpenAsync(cancellationToken);
+    public override Task OpenAsync(CancellationToken cancellationToken = default) => InnerTransport.OpenAsync(cancellationToken);
 
     /// <inheritdoc/>
     public override void Close() => InnerTransport.Close();

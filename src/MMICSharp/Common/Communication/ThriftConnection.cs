@@ -97,6 +97,9 @@ public static class ThriftConnection
     /// <summary>Blocking form of <see cref="OpenAsync"/> for synchronous MMU code.</summary>
     public static TProtocol Open(MIPAddress address, TimeSpan? connectTimeout = null)
     {
+        // The synchronous door for MMU code, which runs on pool threads without a synchronization context.
+#pragma warning disable VSTHRD002
         return OpenAsync(address, connectTimeout).GetAwaiter().GetResult();
+#pragma warning restore VSTHRD002
     }
 }

@@ -17,7 +17,9 @@ public static class ThriftSerialization
         using var buffer = new TMemoryBufferTransport(ThriftConnection.CreateConfiguration());
         using var protocol = new TCompactProtocol(buffer);
         // Memory transports complete synchronously, so blocking here cannot deadlock.
+#pragma warning disable VSTHRD002
         value.WriteAsync(protocol, CancellationToken.None).GetAwaiter().GetResult();
+#pragma warning restore VSTHRD002
         return buffer.GetBuffer();
     }
 
@@ -30,7 +32,10 @@ public static class ThriftSerialization
         using var buffer = new TMemoryBufferTransport(data, ThriftConnection.CreateConfiguration());
         using var protocol = new TCompactProtocol(buffer);
         var value = new T();
+        // Memory transports complete synchronously, so blocking here cannot deadlock.
+#pragma warning disable VSTHRD002
         value.ReadAsync(protocol, CancellationToken.None).GetAwaiter().GetResult();
+#pragma warning restore VSTHRD002
         return value;
     }
 

@@ -12,6 +12,7 @@ namespace MMICSharp.Common.Numerics;
 /// <param name="Y">Vector part, Y.</param>
 /// <param name="Z">Vector part, Z.</param>
 /// <param name="W">Scalar part.</param>
+[System.Runtime.InteropServices.StructLayout(System.Runtime.InteropServices.LayoutKind.Auto)]
 public readonly record struct QuaternionD(double X, double Y, double Z, double W)
 {
     /// <summary>Below this norm <see cref="Normalized"/> treats a quaternion as zero: its direction would be rounding

@@ -9,6 +9,7 @@ namespace MMICSharp.Common.Numerics;
 /// <param name="X">X component (right in the MMI frame).</param>
 /// <param name="Y">Y component (up).</param>
 /// <param name="Z">Z component (forward).</param>
+[System.Runtime.InteropServices.StructLayout(System.Runtime.InteropServices.LayoutKind.Auto)]
 public readonly record struct Vector3D(double X, double Y, double Z)
 {
     /// <summary>Below this length <see cref="Normalized"/> treats a vector as zero: dividing by a smaller length would

@@ -29,7 +29,7 @@ public class IntermediateSkeleton : MSkeletonAccess.Iface
     public const string ServiceName = "remoteSkeletonAccess";
 
     private readonly Dictionary<string, AvatarSkeleton> _avatars = new(StringComparer.Ordinal);
-    private readonly object _sync = new();
+    private readonly Lock _sync = new();
     private readonly string _serviceId = Guid.NewGuid().ToString();
 
     /// <summary>When true, translation channel values are rounded to single precision as PostureData is applied, exactly

@@ -26,6 +26,7 @@ public enum BvhChannel
 /// <param name="X">X component.</param>
 /// <param name="Y">Y component.</param>
 /// <param name="Z">Z component.</param>
+[System.Runtime.InteropServices.StructLayout(System.Runtime.InteropServices.LayoutKind.Auto)]
 public readonly record struct BvhVector(double X, double Y, double Z);
 
 /// <summary>One joint of a BVH hierarchy (<c>ROOT</c> or <c>JOINT</c> block).</summary>

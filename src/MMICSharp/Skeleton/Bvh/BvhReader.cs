@@ -74,7 +74,7 @@ public static class BvhReader
         for (var i = 0; i < count; i++)
         {
             var token = tokens.Next("a channel name");
-            if (!Enum.TryParse<BvhChannel>(token, ignoreCase: true, out var channel) || int.TryParse(token, out _))
+            if (!Enum.TryParse<BvhChannel>(token, ignoreCase: true, out var channel) || int.TryParse(token, System.Globalization.NumberStyles.Integer, System.Globalization.CultureInfo.InvariantCulture, out _))
             {
                 throw tokens.Error($"'{token}' is not a BVH channel");
             }

@@ -97,7 +97,7 @@ public static class BvhSkeletonConverter
         var gr = new QuaternionD[s.Count];
         foreach (var posture in frames)
         {
-            ArgumentNullException.ThrowIfNull(posture);
+            ArgumentNullException.ThrowIfNull(posture, nameof(frames));
             s.Forward(posture.PostureData, gp, gr);
             var values = new List<double>(document.ChannelCount);
             foreach (var i in order)

@@ -155,12 +155,12 @@ public sealed class BlendSpace
         var distinct = values.Distinct().Order().ToArray();
         if (distinct.Length < 2)
         {
-            throw new ArgumentException($"The clips need at least two distinct {name} values; they have {distinct.Length}.");
+            throw new ArgumentException($"The clips need at least two distinct {name} values; they have {distinct.Length}.", nameof(values));
         }
 
         if (distinct.Any(v => !double.IsFinite(v)))
         {
-            throw new ArgumentException($"A clip's {name} is not a finite number.");
+            throw new ArgumentException($"A clip's {name} is not a finite number.", nameof(values));
         }
 
         return distinct;

@@ -23,9 +23,9 @@ internal sealed class ScriptedAdapter : MMIAdapter.IAsync, IAsyncDisposable
     public const string WholeMmuId = "test:Whole/1.0";
     public const string WholeMotionType = "Test/Whole";
     private readonly ThriftServer _server;
-    private readonly ConcurrentDictionary<string, (MInstruction Instruction, int Frame)> _running = new();
-    private readonly ConcurrentDictionary<string, PostureLayout> _layouts = new();
-    private readonly ConcurrentDictionary<string, List<double>> _zero = new();
+    private readonly ConcurrentDictionary<string, (MInstruction Instruction, int Frame)> _running = new(StringComparer.Ordinal);
+    private readonly ConcurrentDictionary<string, PostureLayout> _layouts = new(StringComparer.Ordinal);
+    private readonly ConcurrentDictionary<string, List<double>> _zero = new(StringComparer.Ordinal);
 
     public ScriptedAdapter()
     {
@@ -88,7 +88,7 @@ internal sealed class ScriptedAdapter : MMIAdapter.IAsync, IAsyncDisposable
             }
         }
 
-        if (props.TryGetValue("ExceptionAtFrame", out var e) && e == frame.ToString(System.Globalization.CultureInfo.InvariantCulture))
+        if (props.TryGetValue("ExceptionAtFrame", out var e) && string.Equals(e, frame.ToString(System.Globalization.CultureInfo.InvariantCulture), StringComparison.Ordinal))
         {
             result.Events.Add(new MSimulationEvent("scripted failure", "exception", instruction.ID));
         }
@@ -126,9 +126,9 @@ internal sealed class ScriptedAdapter : MMIAdapter.IAsync, IAsyncDisposable
         });
 
     public Task<Dictionary<string, string>> LoadMMUs(List<string> mmus, string sessionID, CancellationToken cancellationToken = default) =>
-        Task.FromResult(mmus.Where(m => m is MmuId or WholeMmuId).ToDictionary(m => m, m => "instance-1"));
+        Task.FromResult(mmus.Where(m => m is MmuId or WholeMmuId).ToDictionary(m => m, m => "instance-1", StringComparer.Ordinal));
 
-    public Task<Dictionary<string, string>> GetStatus(CancellationToken cancellationToken = default) => Task.FromResult(new Dictionary<string, string> { ["Running"] = "true" });
+    public Task<Dictionary<string, string>> GetStatus(CancellationToken cancellationToken = default) => Task.FromResult(new Dictionary<string, string>(StringComparer.Ordinal) { ["Running"] = "true" });
 
     public Task<MAdapterDescription> GetAdapterDescription(CancellationToken cancellationToken = default) =>
         Task.FromResult(new MAdapterDescription("scripted", "scripted-" + Address.Port, "C#", [Address]));
@@ -141,7 +141,7 @@ internal sealed class ScriptedAdapter : MMIAdapter.IAsync, IAsyncDisposable
 
     public Task<MBoolResponse> Dispose(string mmuID, string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(new MBoolResponse(true));
 
-    public Task<Dictionary<string, string>> ExecuteFunction(string name, Dictionary<string, string> parameters, string mmuID, string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(new Dictionary<string, string>());
+    public Task<Dictionary<string, string>> ExecuteFunction(string name, Dictionary<string, string> parameters, string mmuID, string sessionID, CancellationToken cancellationToken = default) => Task.FromResult(new Dictionary<string, string>(StringComparer.Ordinal));
 
     public Task<List<MMUDescription>> GetMMus(string sessionID, CancellationToken cancellationToken = default) => GetLoadableMMUs(cancellationToken);
 

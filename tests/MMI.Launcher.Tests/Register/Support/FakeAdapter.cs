@@ -31,7 +31,7 @@ internal sealed class FakeAdapter : MMIAdapter.IAsync
     public Task<Dictionary<string, string>> GetStatus(CancellationToken cancellationToken = default)
     {
         Interlocked.Increment(ref _statusCalls);
-        return Task.FromResult(new Dictionary<string, string> { ["Running since"] = "now", ["Version"] = "fake" });
+        return Task.FromResult(new Dictionary<string, string>(StringComparer.Ordinal) { ["Running since"] = "now", ["Version"] = "fake" });
     }
 
     public async Task<List<MMUDescription>> GetLoadableMMUs(CancellationToken cancellationToken = default)
@@ -105,7 +105,7 @@ internal sealed class FakeService : MMIServiceBase.IAsync
     public Task<Dictionary<string, string>> GetStatus(CancellationToken cancellationToken = default)
     {
         Interlocked.Increment(ref _statusCalls);
-        return Task.FromResult(new Dictionary<string, string> { ["Running"] = "True" });
+        return Task.FromResult(new Dictionary<string, string>(StringComparer.Ordinal) { ["Running"] = "True" });
     }
 
     public Task<MServiceDescription> GetDescription(CancellationToken cancellationToken = default) => throw new NotSupportedException();
