@@ -3,7 +3,6 @@ using System.Net.Sockets;
 using MMICSharp.Common.Communication;
 using MMIStandard;
 using Thrift.Protocol;
-using Thrift.Transport;
 using Thrift.Transport.Client;
 
 namespace AdapterBench;

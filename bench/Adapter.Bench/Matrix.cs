@@ -1,7 +1,7 @@
 using System.Globalization;
 using System.Text;
-using MMIHosting.Adapter;
 using MMICSharp.Common.Communication;
+using MMIHosting.Adapter;
 using MMIHosting.Server;
 using MMIStandard;
 using Thrift.Transport.Client;

@@ -2,7 +2,6 @@ using MMICSharp.Common;
 using MMIStandard;
 using Thrift;
 using Thrift.Protocol;
-using Thrift.Transport;
 using Thrift.Transport.Client;
 
 namespace AdapterBench;

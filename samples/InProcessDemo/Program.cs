@@ -3,7 +3,6 @@ using System.Globalization;
 using CsvHelper;
 using InProcessDemo;
 using MMICSharp.Common;
-using MMICSharp.Instructions;
 using MMIStandard;
 
 var outOption = new Option<DirectoryInfo>("--out")

@@ -1,13 +1,12 @@
 using System.CommandLine;
-using System.CommandLine.Parsing;
 using System.Globalization;
+using Microsoft.Extensions.Logging;
 using MMICli.Commands;
 using MMICoSimulation.Output;
 using MMICSharp.Manifests;
-using MMIPackaging.Manifests;
-using MMIPackaging;
-using Microsoft.Extensions.Logging;
 using MMIHosting.CommandLine;
+using MMIPackaging;
+using MMIPackaging.Manifests;
 using MMIStandard;
 
 namespace MMICli;

@@ -1,5 +1,4 @@
 using MMICSharp.Common.Numerics;
-using MMUs.BlendReach;
 using MMUs.BlendReach.Kinematics;
 using MMUs.BlendReach.Table;
 

@@ -1,4 +1,3 @@
-using MMICSharp.Common;
 using MMIServices.GraspPoses;
 using MMIStandard;
 using static GraspPoses.Tests.TestScene;

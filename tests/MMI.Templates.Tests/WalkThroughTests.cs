@@ -1,9 +1,9 @@
 using System.Text.Json;
 using MMI.Templates.Tests.Support;
 using MMI.Tests;
-using MMIHosting.Adapter;
 using MMICSharp.Clients;
 using MMICSharp.Common;
+using MMIHosting.Adapter;
 using MMIStandard;
 
 namespace MMI.Templates.Tests;

@@ -1,8 +1,8 @@
-using MMIPackaging.Manifests;
 using MMI.Tests;
 using MMICSharp.Common.Attributes;
 using MMICSharp.Manifests;
 using MMIPackaging;
+using MMIPackaging.Manifests;
 using MMIStandard;
 using MMUs.NodAndShake;
 

@@ -1,5 +1,4 @@
 using MMICSharp.Common;
-using MMICSharp.Instructions;
 using MMIStandard;
 using MMUs.NodAndShake;
 

@@ -6,11 +6,11 @@
 #pragma warning disable CS8618, CS8600, CS8602, CS8603, CS8604, CS8625, CS0649, IDE0005
 #nullable disable
 
+using System;
+using System.Collections.Generic;
 using MMICSharp.Common;
 using MMICSharp.Common.Attributes;
 using MMIStandard;
-using System;
-using System.Collections.Generic;
 
 namespace NodAndShakeMMU {
     public class NodeAndShakeMMUImpl : MMUBase {

@@ -1,6 +1,5 @@
 using System.Globalization;
 using MMICSharp.Common;
-using MMICSharp.Instructions;
 using MMIStandard;
 using MMUs.NodAndShake;
 using ScottPlot;

@@ -1,5 +1,5 @@
-using Newtonsoft.Json;
 using MMICoSimulation.Recording;
+using Newtonsoft.Json;
 
 namespace MMICoSimulation.Output;
 

@@ -1,5 +1,4 @@
 using MMICoSimulation.Scenarios;
-using MMICSharp.Clients;
 using MMIStandard;
 
 namespace MMICoSimulation.Running;

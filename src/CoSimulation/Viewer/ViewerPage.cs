@@ -1,8 +1,8 @@
 using System.Reflection;
-using Newtonsoft.Json;
 using MMICoSimulation.Output;
 using MMICoSimulation.Recording;
 using MMICSharp.Common;
+using Newtonsoft.Json;
 
 namespace MMICoSimulation.Viewer;
 

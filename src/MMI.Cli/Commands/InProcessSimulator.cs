@@ -1,10 +1,9 @@
-using System.Reflection;
+using Microsoft.Extensions.Logging;
+using MMICoSimulation.Recording;
+using MMICSharp.Common;
 using MMIHosting.Inspection;
 using MMIHosting.Instances;
 using MMIHosting.Loading;
-using MMICoSimulation.Recording;
-using MMICSharp.Common;
-using Microsoft.Extensions.Logging;
 using MMIStandard;
 
 namespace MMICli.Commands;

@@ -1,9 +1,8 @@
 using System.Globalization;
 using System.IO.Compression;
 using System.Text;
-using MMICSharp.Manifests;
-using MMIPackaging.Manifests;
 using MMIPackaging;
+using MMIPackaging.Manifests;
 
 namespace MMICli.Commands;
 

@@ -1,8 +1,7 @@
-using MMIHosting.CommandLine;
 using System.Globalization;
 using System.Text;
+using MMIHosting.CommandLine;
 using MMIPackaging;
-using MMIStandard;
 
 namespace MMICli.Commands;
 

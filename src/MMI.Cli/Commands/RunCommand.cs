@@ -1,12 +1,11 @@
 using System.Globalization;
+using Microsoft.Extensions.Logging;
 using MMICoSimulation.Output;
-using MMICoSimulation.Recording;
 using MMICoSimulation.Running;
 using MMICoSimulation.Scenarios;
 using MMICSharp.Clients;
-using MMILauncher.Hosting;
-using Microsoft.Extensions.Logging;
 using MMIHosting.CommandLine;
+using MMILauncher.Hosting;
 using MMIStandard;
 using Spectre.Console;
 

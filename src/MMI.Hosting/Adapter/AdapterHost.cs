@@ -1,15 +1,12 @@
 using System.Net;
 using System.Net.Sockets;
-using MMIHosting.Loading;
-using MMIHosting.Registering;
-using MMIHosting.Adapter;
-using MMIHosting.Sessions;
-using MMICSharp.Common.Communication;
-using MMIHosting.Server;
-using MMICSharp.Manifests;
-using MMIPackaging.Manifests;
 using Microsoft.Extensions.Logging;
 using Microsoft.Extensions.Logging.Abstractions;
+using MMIHosting.Loading;
+using MMIHosting.Registering;
+using MMIHosting.Server;
+using MMIHosting.Sessions;
+using MMIPackaging.Manifests;
 using MMIStandard;
 
 namespace MMIHosting.Adapter;

@@ -1,12 +1,10 @@
-using System.Diagnostics;
 using System.Globalization;
+using Microsoft.Extensions.Logging;
+using MMICSharp.Common;
 using MMIHosting.Instances;
 using MMIHosting.Loading;
-using MMIHosting.Sessions;
-using MMICSharp.Common;
-using MMICSharp.Common.Communication;
 using MMIHosting.Server;
-using Microsoft.Extensions.Logging;
+using MMIHosting.Sessions;
 using MMIStandard;
 
 namespace MMIHosting.Adapter;

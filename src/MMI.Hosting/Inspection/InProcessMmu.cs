@@ -1,8 +1,8 @@
+using Microsoft.Extensions.Logging;
 using MMICSharp.Common;
 using MMIHosting.Instances;
 using MMIHosting.Loading;
 using MMIHosting.Sessions;
-using Microsoft.Extensions.Logging;
 using MMIStandard;
 
 namespace MMIHosting.Inspection;

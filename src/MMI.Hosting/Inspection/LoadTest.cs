@@ -1,12 +1,11 @@
 using System.Diagnostics;
 using System.Globalization;
+using Microsoft.Extensions.Logging.Abstractions;
 using MMICSharp.Common;
 using MMIHosting.Instances;
 using MMIHosting.Loading;
 using MMIPackaging;
 using MMIPackaging.Manifests;
-using Microsoft.Extensions.Logging.Abstractions;
-using MMIStandard;
 
 namespace MMIHosting.Inspection;
 

@@ -1,9 +1,9 @@
 using System.Reflection;
+using Microsoft.Extensions.Logging;
+using Microsoft.Extensions.Logging.Abstractions;
 using MMICSharp.Common;
 using MMIHosting.Loading;
 using MMIHosting.Sessions;
-using Microsoft.Extensions.Logging;
-using Microsoft.Extensions.Logging.Abstractions;
 
 namespace MMIHosting.Instances;
 

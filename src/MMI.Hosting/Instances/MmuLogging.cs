@@ -1,5 +1,5 @@
-using MMICSharp.Adapter;
 using Microsoft.Extensions.Logging;
+using MMICSharp.Adapter;
 
 namespace MMIHosting.Instances;
 

@@ -1,12 +1,12 @@
 using System.Reflection;
 using System.Security.Cryptography;
 using System.Text;
+using Microsoft.Extensions.Logging;
 using MMICSharp.Common;
 using MMICSharp.Common.Attributes;
 using MMICSharp.Manifests;
-using MMIPackaging.Manifests;
 using MMIPackaging;
-using Microsoft.Extensions.Logging;
+using MMIPackaging.Manifests;
 using MMIStandard;
 
 namespace MMIHosting.Loading;

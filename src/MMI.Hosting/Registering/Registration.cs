@@ -1,5 +1,5 @@
-using MMICSharp.Clients;
 using Microsoft.Extensions.Logging;
+using MMICSharp.Clients;
 using MMIStandard;
 
 namespace MMIHosting.Registering;

@@ -1,8 +1,8 @@
 using System.Net;
 using System.Net.Sockets;
-using MMICSharp.Common.Communication;
 using Microsoft.Extensions.Logging;
 using Microsoft.Extensions.Logging.Abstractions;
+using MMICSharp.Common.Communication;
 using Thrift;
 using Thrift.Processor;
 using Thrift.Protocol;

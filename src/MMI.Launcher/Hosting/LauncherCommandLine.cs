@@ -1,11 +1,10 @@
 using System.CommandLine;
-using System.CommandLine.Parsing;
 using System.Runtime.InteropServices;
+using Microsoft.Extensions.Logging;
+using MMICSharp.Clients;
+using MMIHosting.CommandLine;
 using MMILauncher.Environment;
 using MMILauncher.Status;
-using MMICSharp.Clients;
-using Microsoft.Extensions.Logging;
-using MMIHosting.CommandLine;
 using MMIStandard;
 
 namespace MMILauncher.Hosting;

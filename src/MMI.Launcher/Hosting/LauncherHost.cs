@@ -1,9 +1,9 @@
 using System.Net;
+using Microsoft.Extensions.Logging;
 using MMILauncher.Environment;
 using MMILauncher.Register;
 using MMILauncher.Status;
 using MMILauncher.Supervision;
-using Microsoft.Extensions.Logging;
 using MMIStandard;
 
 namespace MMILauncher.Hosting;

@@ -1,6 +1,6 @@
+using MMICSharp.Clients;
 using MMILauncher.Status;
 using MMILauncher.Supervision;
-using MMICSharp.Clients;
 using MMIStandard;
 
 namespace MMILauncher.Hosting;

@@ -1,9 +1,8 @@
 using System.Net;
 using System.Net.Sockets;
-using MMICSharp.Common.Communication;
-using MMIHosting.Server;
 using Microsoft.Extensions.Logging;
 using Microsoft.Extensions.Logging.Abstractions;
+using MMIHosting.Server;
 using MMIStandard;
 
 namespace MMILauncher.Register;

@@ -1,6 +1,6 @@
-using MMICSharp.Clients;
 using Microsoft.Extensions.Logging;
 using Microsoft.Extensions.Logging.Abstractions;
+using MMICSharp.Clients;
 using MMIStandard;
 
 namespace MMILauncher.Register;

@@ -1,7 +1,7 @@
 using System.Diagnostics;
 using System.Globalization;
-using MMILauncher.Environment;
 using Microsoft.Extensions.Logging;
+using MMILauncher.Environment;
 using MMIStandard;
 
 namespace MMILauncher.Supervision;

@@ -1,4 +1,3 @@
-using MMICSharp.Manifests;
 using MMIPackaging.Manifests;
 
 namespace MMIPackaging.Build;

@@ -1,9 +1,7 @@
 using System.Reflection;
 using MMICSharp.Common;
 using MMICSharp.Common.Attributes;
-using MMICSharp.Manifests;
 using MMIPackaging.Manifests;
-using MMIPackaging;
 using MMIStandard;
 
 namespace MMIPackaging.Build;

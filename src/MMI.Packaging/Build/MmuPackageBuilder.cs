@@ -1,6 +1,4 @@
 using MMICSharp.Manifests;
-using MMIPackaging.Manifests;
-using MMIPackaging;
 using MMIStandard;
 
 namespace MMIPackaging.Build;

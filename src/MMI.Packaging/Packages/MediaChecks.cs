@@ -1,7 +1,5 @@
 using System.IO.Compression;
-using MMICSharp.Manifests;
 using MMIPackaging.Manifests;
-using MMIPackaging;
 
 namespace MMIPackaging;
 

@@ -1,9 +1,9 @@
+using Microsoft.Extensions.Logging.Abstractions;
 using MMI.Tests;
 using MMICSharp.Clients;
 using MMILauncher.Environment;
 using MMILauncher.Hosting;
 using MMILauncher.Supervision;
-using Microsoft.Extensions.Logging.Abstractions;
 using MMIStandard;
 
 namespace CoSimulation.Tests.Running;

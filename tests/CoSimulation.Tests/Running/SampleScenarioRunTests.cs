@@ -1,4 +1,3 @@
-using MMICoSimulation.Recording;
 using MMICoSimulation.Running;
 using MMICSharp.Common;
 using MMIStandard;

@@ -1,5 +1,4 @@
 using MMICoSimulation.Scenarios;
-using MMIStandard;
 
 namespace CoSimulation.Tests.Scenarios;
 

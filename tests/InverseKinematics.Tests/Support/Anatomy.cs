@@ -1,4 +1,3 @@
-using MMICSharp.Common;
 using MMICSharp.Common.Numerics;
 using MMIStandard;
 

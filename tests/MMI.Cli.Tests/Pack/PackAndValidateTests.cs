@@ -1,6 +1,6 @@
-using MMIHosting.Inspection;
 using System.IO.Compression;
 using MMICli.Commands;
+using MMIHosting.Inspection;
 using MMIPackaging;
 using Newtonsoft.Json.Linq;
 using static MMI.Cli.Tests.Snapshots.SnapshotTests;

@@ -1,9 +1,9 @@
 using System.Diagnostics;
+using Microsoft.Extensions.Logging.Abstractions;
 using MMI.Tests;
 using MMICSharp.Clients;
 using MMILauncher.Environment;
 using MMILauncher.Hosting;
-using Microsoft.Extensions.Logging.Abstractions;
 using MMIStandard;
 
 namespace MMI.Cli.Tests.Samples;

@@ -1,8 +1,8 @@
-using MMIHosting.Adapter;
+using Microsoft.Extensions.Logging.Abstractions;
 using MMICli.Commands;
 using MMICSharp.Clients;
 using MMICSharp.Common;
-using Microsoft.Extensions.Logging.Abstractions;
+using MMIHosting.Adapter;
 using MMIStandard;
 
 namespace MMI.Cli.Tests.Simulate;

@@ -1,5 +1,5 @@
-using MMIHosting.Adapter;
 using Microsoft.Extensions.Logging;
+using MMIHosting.Adapter;
 
 namespace MMI.Hosting.Tests.Hosting;
 

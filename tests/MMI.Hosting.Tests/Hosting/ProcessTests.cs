@@ -1,8 +1,8 @@
 using System.Diagnostics;
 using MMI.Hosting.Tests.Support;
-using MMIHosting.Adapter;
-using MMICSharp.Common.Communication;
 using MMI.Tests;
+using MMICSharp.Common.Communication;
+using MMIHosting.Adapter;
 using MMIStandard;
 
 namespace MMI.Hosting.Tests.Hosting;

@@ -2,7 +2,6 @@ using MMI.Hosting.Tests.Support;
 using MMI.Tests;
 using MMICSharp.Common.Communication;
 using MMIStandard;
-using Thrift.Transport;
 
 namespace MMI.Hosting.Tests.Lifecycle;
 

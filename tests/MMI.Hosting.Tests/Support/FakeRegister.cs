@@ -1,6 +1,5 @@
 using System.Collections.Concurrent;
 using System.Net;
-using MMICSharp.Common.Communication;
 using MMIHosting.Server;
 using MMIStandard;
 

@@ -1,5 +1,5 @@
-using MMIHosting.Adapter;
 using MMICSharp.Common.Communication;
+using MMIHosting.Adapter;
 using MMIStandard;
 
 namespace MMI.Hosting.Tests.Support;

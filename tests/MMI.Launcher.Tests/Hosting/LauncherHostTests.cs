@@ -1,9 +1,9 @@
+using Microsoft.Extensions.Logging.Abstractions;
 using MMI.Launcher.Tests.Supervision;
 using MMI.Tests;
+using MMICSharp.Clients;
 using MMILauncher.Hosting;
 using MMILauncher.Supervision;
-using MMICSharp.Clients;
-using Microsoft.Extensions.Logging.Abstractions;
 using MMIStandard;
 
 namespace MMI.Launcher.Tests.Hosting;

@@ -1,5 +1,5 @@
-using MMI.Tests;
 using MMI.Launcher.Tests.Register.Support;
+using MMI.Tests;
 using MMICSharp.Common.Communication;
 using MMIStandard;
 

@@ -1,6 +1,6 @@
-using MMI.Tests;
-using MMI.Launcher.Tests.Register.Support;
 using Microsoft.Extensions.Logging;
+using MMI.Launcher.Tests.Register.Support;
+using MMI.Tests;
 using MMILauncher.Register;
 
 namespace MMI.Launcher.Tests.Register;

@@ -1,5 +1,4 @@
 using System.CommandLine;
-using MMI.Tests;
 using MMILauncher.Hosting;
 using MMILauncher.Status;
 

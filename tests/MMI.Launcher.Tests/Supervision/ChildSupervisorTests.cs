@@ -1,7 +1,7 @@
+using Microsoft.Extensions.Logging.Abstractions;
 using MMI.Tests;
 using MMILauncher.Environment;
 using MMILauncher.Supervision;
-using Microsoft.Extensions.Logging.Abstractions;
 using MMIStandard;
 
 namespace MMI.Launcher.Tests.Supervision;

@@ -1,9 +1,8 @@
 using MMI.Tests;
-using MMIPackaging.Build;
 using MMICSharp.Common;
 using MMICSharp.Common.Attributes;
 using MMICSharp.Manifests;
-using MMIPackaging.Manifests;
+using MMIPackaging.Build;
 using MMIStandard;
 
 namespace MMI.Packaging.Tests.Build;

@@ -1,8 +1,7 @@
 using MMI.Tests;
-using MMIPackaging.Build;
 using MMICSharp.Manifests;
-using MMIPackaging.Manifests;
 using MMIPackaging;
+using MMIPackaging.Build;
 
 namespace MMI.Packaging.Tests.Build;
 

@@ -1,8 +1,7 @@
 using MMICSharp.Manifests;
+using MMICSharp.Tests.Manifests;
 using MMIPackaging.Manifests;
 using MMIStandard;
-
-using MMICSharp.Tests.Manifests;
 
 namespace MMI.Packaging.Tests.Manifests;
 

@@ -1,6 +1,5 @@
 using System.Text;
 using MMICSharp.Manifests;
-using MMIPackaging.Manifests;
 using MMIPackaging;
 using static MMI.Packaging.Tests.Packages.PackageScratch;
 

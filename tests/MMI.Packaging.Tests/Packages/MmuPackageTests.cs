@@ -1,5 +1,3 @@
-using MMICSharp.Manifests;
-using MMIPackaging.Manifests;
 using MMIPackaging;
 using static MMI.Packaging.Tests.Packages.PackageScratch;
 

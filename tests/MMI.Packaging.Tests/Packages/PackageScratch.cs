@@ -1,7 +1,6 @@
 using System.IO.Compression;
 using System.Text;
 using MMICSharp.Manifests;
-using MMIPackaging.Manifests;
 using MMIStandard;
 
 namespace MMI.Packaging.Tests.Packages;

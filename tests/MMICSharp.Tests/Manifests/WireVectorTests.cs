@@ -2,9 +2,7 @@ using MMI.Tests;
 using MMICSharp.Common.Communication;
 using MMICSharp.Manifests;
 using Newtonsoft.Json.Linq;
-using Thrift;
 using Thrift.Protocol;
-using Thrift.Transport.Client;
 
 namespace MMICSharp.Tests.Manifests;
 

@@ -1,7 +1,6 @@
 using System.Net;
 using System.Net.Sockets;
 using MMICSharp.Common.Communication;
-using MMIHosting.Server;
 using MMIStandard;
 using Thrift.Processor;
 using Thrift.Protocol;

@@ -1,7 +1,7 @@
 using System.Net;
 using System.Net.Sockets;
-using MMI.Tests.Wire.Vectors;
 using Microsoft.Extensions.Logging.Abstractions;
+using MMI.Tests.Wire.Vectors;
 using MMIStandard;
 using Thrift;
 using Thrift.Processor;

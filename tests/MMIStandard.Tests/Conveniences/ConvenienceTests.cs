@@ -1,5 +1,3 @@
-using MMIStandard;
-
 namespace MMIStandard.Tests.Conveniences;
 
 public class ConvenienceTests

@@ -1,5 +1,4 @@
 using System.Collections;
-using Thrift.Protocol;
 
 namespace MMI.Tests.Wire.RoundTrip;
 

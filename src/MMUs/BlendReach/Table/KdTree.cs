@@ -1,5 +1,4 @@
 using MMICSharp.Common.Numerics;
-using MMUs.BlendReach.Kinematics;
 
 namespace MMUs.BlendReach.Table;
 

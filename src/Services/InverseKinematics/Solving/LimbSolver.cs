@@ -1,7 +1,6 @@
 using System.Runtime.InteropServices;
 using MMICSharp.Common.Numerics;
 using MMIServices.InverseKinematics.Anatomy;
-using MMIServices.InverseKinematics.Skeleton;
 using static MMIServices.InverseKinematics.Solving.RotationMath;
 
 namespace MMIServices.InverseKinematics.Solving;

@@ -77,8 +77,7 @@ public sealed record WalkPointOptions
     public void Validate()
     {
         Check(Avatar is not null, nameof(Avatar), "set");
-        var problem = "";
-        Check(Avatar!.IsPlausible(out problem), nameof(Avatar), "plausible, not " + problem);
+        Check(Avatar!.IsPlausible(out var problem), nameof(Avatar), "plausible, not " + problem);
         Check(AvatarRadius >= 0 && AvatarRadius <= 2, nameof(AvatarRadius), "0 to 2 m");
         Check(FloorClearance >= 0 && FloorClearance < Avatar.BodyHeight, nameof(FloorClearance), "0 m up to the body height");
         Check(SampleSpacing >= 0.005 && SampleSpacing <= 1, nameof(SampleSpacing), "0.005 to 1 m");

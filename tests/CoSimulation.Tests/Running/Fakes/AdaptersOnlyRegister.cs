@@ -1,5 +1,4 @@
 using System.Net;
-using MMICSharp.Common.Communication;
 using MMIHosting.Server;
 using MMIStandard;
 

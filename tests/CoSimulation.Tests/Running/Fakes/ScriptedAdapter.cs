@@ -2,7 +2,6 @@ using System.Collections.Concurrent;
 using System.Net;
 using MMICoSimulation.Running;
 using MMICSharp.Common;
-using MMICSharp.Common.Communication;
 using MMIHosting.Server;
 using MMIStandard;
 

@@ -1,7 +1,7 @@
-using MMI.Tests;
 using System.Net;
-using MMICSharp.Clients;
 using Microsoft.Extensions.Logging;
+using MMI.Tests;
+using MMICSharp.Clients;
 using MMILauncher.Register;
 
 namespace MMI.Launcher.Tests.Register.Support;
