@@ -1,3 +1,4 @@
+using MMI.Bench;
 using System.Diagnostics;
 using System.Globalization;
 using InverseKinematics.Tests.Support;
